@@ -2,6 +2,7 @@
 //! FMI in it. The entry point is [`System`]: build it from [`Parameters`], advance it to any
 //! time, read [`Outputs`], save and restore its [`State`].
 
+pub mod irregularity;
 pub mod parameters;
 mod system;
 
