@@ -20,7 +20,7 @@
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
-  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.1"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="active" valueReference="1" causality="output" variability="discrete" initial="calculated">
