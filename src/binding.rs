@@ -152,26 +152,48 @@ impl fmt::Display for LogRecord {
     }
 }
 
-/// Where one instance's log messages go: kept (the last [`LogSink::KEPT`]) for error messages,
-/// and echoed to stderr from `echo_from` up.
+/// Which FMU log messages are printed to stderr as they arrive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Echo {
+    /// None: the messages are only kept.
+    Nothing,
+    /// fmi2Warning and fmi2Discard. Errors are not echoed: the failing call's error message
+    /// quotes the FMU's last complaint, so a failure stays one line.
+    Warnings,
+    /// Every message (with debug logging).
+    Everything,
+}
+
+impl Echo {
+    fn prints(self, status: Status) -> bool {
+        match self {
+            Echo::Nothing => false,
+            Echo::Warnings => matches!(status, Status::Warning | Status::Discard),
+            Echo::Everything => true,
+        }
+    }
+}
+
+/// Where one instance's log messages go: kept (the last [`LogSink::KEPT`]) for error
+/// messages, and echoed to stderr as `echo` says.
 #[derive(Debug)]
 pub struct LogSink {
-    pub echo_from: Status,
+    pub echo: Echo,
     records: Mutex<VecDeque<LogRecord>>,
 }
 
 impl LogSink {
     pub const KEPT: usize = 64;
 
-    pub fn new(echo_from: Status) -> Self {
+    pub fn new(echo: Echo) -> Self {
         LogSink {
-            echo_from,
+            echo,
             records: Mutex::new(VecDeque::new()),
         }
     }
 
     pub fn push(&self, record: LogRecord) {
-        if record.status >= self.echo_from {
+        if self.echo.prints(record.status) {
             eprintln!("{record}");
         }
         let mut records = match self.records.lock() {
@@ -411,7 +433,7 @@ mod tests {
 
     #[test]
     fn the_c_shim_formats_and_forwards() {
-        let sink = LogSink::new(Status::Pending);
+        let sink = LogSink::new(Echo::Nothing);
         let callbacks = Fmi2CallbackFunctions::new(&sink);
         let name = CString::new("inst").unwrap();
         let category = CString::new("logAll").unwrap();

@@ -22,8 +22,9 @@ use thiserror::Error;
 
 use crate::archive::{ArchiveError, FmuArchive, PLATFORM};
 use crate::binding::{
-    BindingError, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, Fmi2Boolean, Fmi2CallbackFunctions,
-    Fmi2Library, Fmi2StatusRaw, Fmi2String, LogRecord, LogSink, Status, StatusKind, text_from_c,
+    BindingError, Echo, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, Fmi2Boolean,
+    Fmi2CallbackFunctions, Fmi2Library, Fmi2StatusRaw, Fmi2String, LogRecord, LogSink, Status,
+    StatusKind, text_from_c,
 };
 use crate::model_description::{ModelDescription, ModelDescriptionError};
 
@@ -211,8 +212,8 @@ pub struct InstanceOptions {
     pub instance_name: Option<String>,
     /// `loggingOn` of fmi2Instantiate.
     pub logging_on: bool,
-    /// FMU log messages of this status or worse go to stderr.
-    pub echo_from: Status,
+    /// Which FMU log messages go to stderr as they arrive.
+    pub echo: Echo,
 }
 
 impl Default for InstanceOptions {
@@ -220,7 +221,7 @@ impl Default for InstanceOptions {
         InstanceOptions {
             instance_name: None,
             logging_on: false,
-            echo_from: Status::Warning,
+            echo: Echo::Warnings,
         }
     }
 }
@@ -273,7 +274,7 @@ impl Instance<Instantiated> {
         let c_name = c_string("fmi2Instantiate", &name)?;
         let c_guid = c_string("fmi2Instantiate", &md.guid)?;
         let c_resources = c_string("fmi2Instantiate", &fmu.archive.resources_uri())?;
-        let log = Box::new(LogSink::new(options.echo_from));
+        let log = Box::new(LogSink::new(options.echo));
         let callbacks = Box::new(Fmi2CallbackFunctions::new(&*log));
         // SAFETY: all strings are NUL-terminated and live through the call; `callbacks` and
         // the sink it points to are boxed and owned by the instance until after FreeInstance.

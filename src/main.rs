@@ -83,10 +83,10 @@ struct RunArgs {
     #[arg(long, value_name = "T1", allow_negative_numbers = true)]
     stop_time: Option<f64>,
     /// Communication step [s] (default: the FMU's DefaultExperiment stepSize).
-    #[arg(long, value_name = "H")]
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
     step: Option<f64>,
     /// Relative tolerance for fmi2SetupExperiment (default: the FMU's DefaultExperiment).
-    #[arg(long, value_name = "TOL")]
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     tolerance: Option<f64>,
     /// A start value in the variable's own unit (repeatable); enumerations also by item name.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -123,7 +123,7 @@ impl RunArgs {
         };
         if self.log {
             options.instance.logging_on = true;
-            options.instance.echo_from = railbridge::binding::Status::Ok;
+            options.instance.echo = railbridge::binding::Echo::Everything;
         }
         Ok(options)
     }
@@ -136,7 +136,7 @@ fn main() -> ExitCode {
     let outcome = std::panic::catch_unwind(|| run(cli));
     let message = match outcome {
         Ok(Ok(())) => return ExitCode::SUCCESS,
-        Ok(Err(error)) => format!("{error:#}"),
+        Ok(Err(error)) => one_message(&error),
         Err(panic) => {
             let text = panic
                 .downcast_ref::<&str>()
@@ -169,6 +169,7 @@ fn run(cli: Cli) -> Result<()> {
                 options.input = Some(CsvTable::read(&input)?);
             }
             let fmu = Fmu::open(&fmu)?;
+            print_warnings(fmu.description());
             let result = simulation::simulate(&fmu, &options)?;
             write_output(output.as_deref(), |out| result.write_csv(out))
         }
@@ -188,6 +189,7 @@ fn run(cli: Cli) -> Result<()> {
                 .collect::<std::result::Result<Vec<_>, _>>()?;
             let options = run.options()?;
             let fmu = Fmu::open(&fmu)?;
+            print_warnings(fmu.description());
             let result = sweep::sweep(&fmu, &options, &parameters, jobs)?;
             write_output(output.as_deref(), |out| result.write_csv(out))
         }
@@ -206,6 +208,30 @@ fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// What the model description parser skipped, as `warning:` lines on stderr.
+fn print_warnings(md: &ModelDescription) {
+    for warning in &md.warnings {
+        eprintln!("warning: modelDescription.xml: {warning}");
+    }
+}
+
+/// The error and its causes joined by ": ", leaving out a cause that the message already
+/// quotes (library errors include their cause in their own text).
+fn one_message(error: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in error.chain() {
+        let text = cause.to_string();
+        if message.contains(&text) {
+            continue;
+        }
+        if !message.is_empty() {
+            message.push_str(": ");
+        }
+        message.push_str(&text);
+    }
+    message
 }
 
 /// Writes to the file `path`, or to stdout without one.
@@ -468,8 +494,8 @@ fn variable_row(md: &ModelDescription, v: &ScalarVariable) -> [String; 7] {
     [
         v.name.clone(),
         type_name,
-        format!("{:?}", v.causality).to_lowercase(),
-        format!("{:?}", v.variability).to_lowercase(),
+        v.causality.to_string(),
+        v.variability.to_string(),
         start,
         unit,
         description.trim().to_string(),

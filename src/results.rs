@@ -2,8 +2,9 @@
 //! quoted names starting with `"time"`, then one row per communication point. Reals are
 //! written as Python writes them (the shortest text that reads back to the same f64), so a
 //! file of this master and one of fmpy are byte-identical for identical numbers, and
-//! `fmpy.util.read_csv` reads every value back bit for bit. Integers are decimal, Booleans
-//! `True`/`False`, as numpy prints them.
+//! `fmpy.util.read_csv` reads every value back bit for bit. Integers are decimal. Booleans are
+//! `1`/`0`: fmpy's write_csv prints `True`/`False`, which its own read_csv cannot read back
+//! (it calls `float()` on every field), and the contract is that read_csv and the master agree.
 
 use std::fmt;
 use std::io::{self, Write};
@@ -37,8 +38,8 @@ impl fmt::Display for Value {
         match self {
             Value::Real(v) => f.write_str(&python_float(*v)),
             Value::Integer(v) => write!(f, "{v}"),
-            Value::Boolean(true) => f.write_str("True"),
-            Value::Boolean(false) => f.write_str("False"),
+            Value::Boolean(true) => f.write_str("1"),
+            Value::Boolean(false) => f.write_str("0"),
             Value::String(s) => f.write_str(s),
         }
     }
@@ -215,7 +216,7 @@ impl CsvTable {
         self.columns.first().map_or(0, Vec::len)
     }
 
-    /// Reads a CSV of numbers as fmpy writes it (also `True`/`False`, read as 1/0). Blank
+    /// Reads a CSV of numbers as fmpy writes it (also `True`/`False`, as 1/0). Blank
     /// lines are skipped; fields are trimmed.
     pub fn read(path: &Path) -> Result<CsvTable, CsvError> {
         let text = std::fs::read_to_string(path).map_err(|source| CsvError::Io {
@@ -334,7 +335,7 @@ mod tests {
         result.write_csv(&mut out).unwrap();
         assert_eq!(
             String::from_utf8(out.clone()).unwrap(),
-            "\"time\",\"x\",\"n\",\"b\"\n0.0,1.0,3,True\n0.5,1e-09,-4,False\n"
+            "\"time\",\"x\",\"n\",\"b\"\n0.0,1.0,3,1\n0.5,1e-09,-4,0\n"
         );
         let table = CsvTable::parse(std::str::from_utf8(&out).unwrap(), Path::new("t")).unwrap();
         assert_eq!(table.names, vec!["time", "x", "n", "b"]);

@@ -24,7 +24,7 @@ use crate::results::{Column, ColumnData, CsvError, CsvTable, SimulationResult, V
 pub enum SimulationError {
     #[error("unknown variable {0:?}")]
     UnknownVariable(String),
-    #[error("bad value {value:?} for {name} ({kind:?}): {reason}")]
+    #[error("bad value {value:?} for {name} ({kind}): {reason}")]
     BadValue {
         name: String,
         kind: ValueType,
@@ -32,13 +32,13 @@ pub enum SimulationError {
         reason: String,
     },
     #[error(
-        "{name} cannot be given a start value (causality {causality:?}, variability {variability:?}, initial {initial:?})"
+        "{name} cannot be given a start value (causality {causality}, variability {variability}, initial {initial})"
     )]
     NotSettable {
         name: String,
         causality: Causality,
         variability: Variability,
-        initial: Option<Initial>,
+        initial: String,
     },
     #[error("{name} is a String; results record Real, Integer, Boolean and Enumeration only")]
     StringOutput { name: String },
@@ -264,7 +264,9 @@ fn resolve_start_values(
                     name: name.to_string(),
                     causality: variable.causality,
                     variability: variable.variability,
-                    initial: variable.initial,
+                    initial: variable
+                        .initial
+                        .map_or("none".to_string(), |i| i.to_string()),
                 });
             }
             Ok(StartValue {
