@@ -1,0 +1,176 @@
+//! `documentation/index.html` of the FMU, written from the variable table like the model
+//! description (committed as `modelDescription/documentation/index.html`, checked for drift).
+
+use std::fmt::Write;
+
+use super::logging::Category;
+use super::model_description::{DEFAULT_STEP_SIZE, MODEL_IDENTIFIER, escape, guid};
+use super::variables::{Causality, Kind, ROUGHNESS, TABLE, TRACK_MODEL, VEHICLE_MODEL, Variable};
+use crate::model::Parameters;
+
+fn type_and_unit(v: &Variable) -> (String, String, String, String) {
+    let opt = |x: Option<f64>| x.map(super::variables::fmt_real).unwrap_or_default();
+    match &v.kind {
+        Kind::Real { unit, min, max, .. } => {
+            ("Real".into(), unit.to_string(), opt(*min), opt(*max))
+        }
+        Kind::Integer { min, max, .. } => (
+            "Integer".into(),
+            String::new(),
+            min.to_string(),
+            max.to_string(),
+        ),
+        Kind::Enumeration { ty, .. } => (
+            format!("Enumeration ({})", ty.name),
+            String::new(),
+            String::new(),
+            String::new(),
+        ),
+        Kind::Boolean { .. } => (
+            "Boolean".into(),
+            String::new(),
+            String::new(),
+            String::new(),
+        ),
+        Kind::String { .. } => ("String".into(), String::new(), String::new(), String::new()),
+    }
+}
+
+fn variable_table(out: &mut String, causality: Causality) {
+    out.push_str("<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th>");
+    if causality != Causality::Output {
+        out.push_str("<th>default</th><th>min</th><th>max</th>");
+    }
+    out.push_str("<th>description</th></tr>\n");
+    for v in TABLE
+        .variables
+        .iter()
+        .filter(|v| v.causality() == causality)
+    {
+        let (ty, unit, min, max) = type_and_unit(v);
+        let _ = write!(
+            out,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td>",
+            escape(v.name),
+            v.vr,
+            escape(&ty),
+            escape(&unit)
+        );
+        if causality != Causality::Output {
+            let start = v.start().unwrap_or_default();
+            let _ = write!(
+                out,
+                "<td><code>{}</code></td><td>{}</td><td>{}</td>",
+                escape(&start),
+                min,
+                max
+            );
+        }
+        let _ = writeln!(out, "<td>{}</td></tr>", escape(&v.description));
+    }
+    out.push_str("</table>\n");
+}
+
+/// The FMU's documentation page.
+pub fn html() -> String {
+    let mut h = String::new();
+    let stop = Parameters::default().crossing_time();
+    let _ = write!(
+        h,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{MODEL_IDENTIFIER} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 90%; }}
+td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+pre {{ background: #f4f4f4; padding: 0.8em; }}
+</style>
+</head>
+<body>
+<!-- Generated from fmu/src/fmi2/variables.rs; do not edit. -->
+<h1>{MODEL_IDENTIFIER}: train&ndash;track&ndash;bridge interaction</h1>
+<p>An FMI 2.0 Co-Simulation FMU of the train&ndash;track&ndash;bridge model of the Wouri bridge paper:
+vehicles (a moving force, a sprung mass or the paper's 10-DOF car) on a ballasted track
+(rail, fasteners, sleepers, ballast) over a multi-span deck, integrated with Newmark's method at a
+fixed internal step <code>dt</code>. <code>fmi2DoStep</code> integrates exactly to <i>t</i> + <i>h</i> for any
+<i>h</i> &gt; 0. GUID <code>{guid}</code>.</p>
+
+<h2>Conventions</h2>
+<ul>
+<li>SI units, except <code>speed</code> and <code>train_speed</code> in km/h (declared as the unit
+<code>km/h</code> with factor 1/3.6 to m/s).</li>
+<li>Vertical displacements, accelerations and contact forces are <b>positive downward / in compression</b>.</li>
+<li><i>x</i> = 0 is the first support of the bridge; the train runs toward +<i>x</i>. At <i>t</i> = 0 the first axle
+stands at <i>x</i> = &minus;<code>approach_length</code>, the whole train on the track, in static equilibrium.
+Displacements are measured from the equilibrium of track and bridge under their own weight.</li>
+<li><code>I_b</code> is the bogie pitch inertia (the paper's Table 1); the deck's second moment of area,
+which the paper also calls I<sub>b</sub> in places, is <code>I_be</code> (its Table 2 symbol).</li>
+<li><code>k_sb_ground</code> and <code>c_sb_ground</code> follow <code>k_sb</code> and <code>c_sb</code>
+until they are set.</li>
+<li>Parameters are <code>fixed</code>: set them before <code>fmi2ExitInitializationMode</code>, which builds
+the model; a value the model cannot be built with is reported through the logger, naming the
+parameter, and the call returns <code>fmi2Error</code>.</li>
+<li>Default experiment: 0 to {stop:.4} s (the whole train clears the far approach at the default speed),
+communication step {DEFAULT_STEP_SIZE} s.</li>
+</ul>
+
+<h2>Usage</h2>
+<p>With <a href="https://github.com/CATIA-Systems/FMPy">FMPy</a>:</p>
+<pre>from fmpy import simulate_fmu
+result = simulate_fmu("TrainTrackBridge.fmu",
+                      start_values={{"speed": 160.0, "roughness": 2, "spans": "129 129"}},
+                      output=["deck_w[1]", "rail_w_front", "car_a", "contact_force[1]"])
+print(result["deck_w[1]"].max())</pre>
+<p>With this project's master:</p>
+<pre>railbridge simulate TrainTrackBridge.fmu --set speed=160 --set roughness=2 --outputs deck_w[1],car_a -o out.csv</pre>
+
+<h2>Capabilities</h2>
+<ul>
+<li>Variable communication step size; FMU state get/set and serialization (a restored state
+reproduces the run bit for bit); many instances per process, on several threads.</li>
+<li>Not provided: directional derivatives, input interpolation, output derivatives, asynchronous steps.</li>
+</ul>
+"#,
+        guid = guid(),
+    );
+
+    h.push_str("<h2>Parameters</h2>\n");
+    variable_table(&mut h, Causality::Parameter);
+    h.push_str("<h2>Input</h2>\n");
+    variable_table(&mut h, Causality::Input);
+    h.push_str("<h2>Outputs</h2>\n");
+    variable_table(&mut h, Causality::Output);
+
+    h.push_str("<h2>Enumerations</h2>\n");
+    for ty in [&ROUGHNESS, &VEHICLE_MODEL, &TRACK_MODEL] {
+        let _ = writeln!(
+            h,
+            "<h3>{} &mdash; {}</h3>\n<ul>",
+            ty.name,
+            escape(ty.description)
+        );
+        for (name, value, description) in ty.items {
+            let _ = writeln!(
+                h,
+                "<li>{value} <code>{name}</code>: {}</li>",
+                escape(description)
+            );
+        }
+        h.push_str("</ul>\n");
+    }
+
+    h.push_str("<h2>Log categories</h2>\n<ul>\n");
+    for c in Category::ALL {
+        let _ = writeln!(
+            h,
+            "<li><code>{}</code>: {}</li>",
+            c.name(),
+            escape(c.description())
+        );
+    }
+    h.push_str("</ul>\n</body>\n</html>\n");
+    h
+}

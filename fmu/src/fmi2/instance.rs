@@ -1,0 +1,459 @@
+//! One FMU instance: the FMI-level state (mode, time, parameters, the input) around one
+//! [`System`]. Every method returns `Result<_, FmiError>`; turning that into a status and a log
+//! line is the exported functions' job (`exports.rs`). Nothing here sees a C pointer except the
+//! string buffer handed out by `fmi2GetString`.
+
+use std::collections::HashSet;
+use std::ffi::CString;
+
+use super::error::{FmiError, argument};
+use super::logging::{Category, Logger, to_c_string};
+use super::snapshot::Snapshot;
+use super::state_machine::{Call, Mode};
+use super::types::{fmi2Status, fmi2String};
+use super::variables::{BaseType, Causality, Kind, RealAccess, TABLE, Variable};
+use crate::model::{Outputs, Parameters, System};
+
+/// Written into every instance and cleared on free, to recognise a pointer that is not (or no
+/// longer) one of ours in the common cases of misuse.
+pub const INSTANCE_TAG: u64 = 0x5452_4149_4E42_5247; // "TRAINBRG"
+
+pub struct Instance {
+    pub tag: u64,
+    pub logger: Logger,
+    mode: Mode,
+    parameters: Parameters,
+    /// The input `acceleration` [m/s²].
+    acceleration: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// FMI time of the current communication point.
+    time: f64,
+    /// Built on fmi2ExitInitializationMode, or earlier when an output is read in
+    /// Initialization Mode; dropped whenever a parameter changes before that.
+    system: Option<System>,
+    /// The model's outputs at `time` (computed once per step, read many times).
+    outputs: Outputs,
+    /// Backing store of the strings the last fmi2GetString handed out.
+    strings: Vec<CString>,
+    /// Addresses of the FMU states (boxed [`Snapshot`]s) this instance handed out and still owns.
+    pub fmu_states: HashSet<usize>,
+}
+
+impl Instance {
+    pub fn new(logger: Logger) -> Instance {
+        Instance {
+            tag: INSTANCE_TAG,
+            logger,
+            mode: Mode::Instantiated,
+            parameters: Parameters::default(),
+            acceleration: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            system: None,
+            outputs: Outputs::default(),
+            strings: Vec::new(),
+            fmu_states: HashSet::new(),
+        }
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn enter_error_state(&mut self) {
+        self.mode = Mode::Error;
+    }
+
+    /// The state-machine check at the top of every call.
+    pub fn check(&self, call: Call) -> Result<(), FmiError> {
+        if call.is_legal_in(self.mode) {
+            return Ok(());
+        }
+        let hint = match (call, self.mode) {
+            (Call::DoStep, Mode::Instantiated | Mode::InitializationMode) => {
+                ": initialize first (fmi2EnterInitializationMode, fmi2ExitInitializationMode)"
+            }
+            (_, Mode::Error) => ": an earlier call failed; call fmi2Reset or fmi2FreeInstance",
+            (Call::CancelStep, _) => ": fmi2DoStep runs synchronously, there is no step to cancel",
+            _ => "",
+        };
+        Err(FmiError::IllegalCall {
+            mode: self.mode,
+            hint,
+        })
+    }
+
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        self.logger.log(status, category, message);
+    }
+
+    /// Logs an FMI call in `logCalls`, formatting its arguments only if someone listens.
+    pub fn log_call(&self, describe: impl FnOnce() -> String) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.log(fmi2Status::fmi2OK, Category::Calls, &describe());
+        }
+    }
+
+    // ----- life cycle -----
+
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), FmiError> {
+        if !start_time.is_finite() {
+            return Err(argument(format!("startTime = {start_time} is not finite")));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(argument(format!(
+                "stopTime = {stop} must be finite and >= startTime = {start_time}"
+            )));
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.mode = Mode::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.build_system()?;
+        self.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), FmiError> {
+        self.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    /// Back to the state right after fmi2Instantiate (logging settings and FMU states kept).
+    pub fn reset(&mut self) -> Result<(), FmiError> {
+        self.mode = Mode::Instantiated;
+        self.parameters = Parameters::default();
+        self.acceleration = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.system = None;
+        self.outputs = Outputs::default();
+        self.strings.clear();
+        Ok(())
+    }
+
+    fn build_system(&mut self) -> Result<(), FmiError> {
+        if self.system.is_some() {
+            return Ok(());
+        }
+        let mut system = System::new(self.parameters.clone())?;
+        system.set_acceleration(self.acceleration);
+        self.outputs = system.outputs();
+        if self.logger.is_enabled(Category::Model) {
+            let f: Vec<String> = system
+                .deck_frequencies()
+                .iter()
+                .take(6)
+                .map(|f| format!("{f:.4}"))
+                .collect();
+            self.log(
+                fmi2Status::fmi2OK,
+                Category::Model,
+                &format!(
+                    "model built; first deck frequencies [Hz]: [{}]",
+                    f.join(", ")
+                ),
+            );
+        }
+        self.system = Some(system);
+        Ok(())
+    }
+
+    // ----- stepping -----
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), FmiError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(argument(format!(
+                "communicationStepSize = {h} must be a finite number > 0"
+            )));
+        }
+        // The master's time and ours agree up to rounding of t + h sums.
+        let tolerance = 1e-9 * self.time.abs().max(1.0);
+        let off_by = (current - self.time).abs();
+        if off_by.is_nan() || off_by > tolerance {
+            return Err(argument(format!(
+                "currentCommunicationPoint = {current} s, but the FMU is at t = {} s",
+                self.time
+            )));
+        }
+        let target = current + h;
+        if let Some(stop) = self.stop_time
+            && target > stop + tolerance
+        {
+            return Err(argument(format!(
+                "step to t = {target} s goes past stopTime = {stop} s"
+            )));
+        }
+        let Some(system) = self.system.as_mut() else {
+            return Err(FmiError::Panic("no model in Step Complete".into()));
+        };
+        system.advance_to(target - self.start_time)?;
+        self.time = target;
+        self.outputs = system.outputs();
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    // ----- get and set -----
+
+    fn variable(vr: u32, expected: BaseType) -> Result<&'static Variable, FmiError> {
+        let v = TABLE
+            .get(vr)
+            .ok_or_else(|| argument(format!("unknown value reference {vr}")))?;
+        if v.base_type() != expected {
+            return Err(argument(format!(
+                "value reference {vr} is the {} variable {}, not a {} one",
+                v.base_type().as_str(),
+                v.name,
+                expected.as_str()
+            )));
+        }
+        Ok(v)
+    }
+
+    /// The outputs at the current time; in Initialization Mode this builds the model.
+    fn outputs(&mut self) -> Result<&Outputs, FmiError> {
+        if self.system.is_none() {
+            if self.mode != Mode::InitializationMode {
+                return Err(argument(
+                    "outputs are not available: the model was never built",
+                ));
+            }
+            self.build_system()?;
+        }
+        Ok(&self.outputs)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = Self::variable(vr, BaseType::Real)?;
+            let Kind::Real { access, .. } = &v.kind else {
+                unreachable!("checked Real")
+            };
+            *value = match access {
+                RealAccess::Parameter { get, .. } => get(&self.parameters),
+                RealAccess::Optional { effective, .. } => effective(&self.parameters),
+                RealAccess::Input => self.acceleration,
+                RealAccess::Output(get) => get(self.outputs()?),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiError> {
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            *value = match Self::variable(vr, BaseType::Integer)?.kind {
+                Kind::Integer { get, .. } | Kind::Enumeration { get, .. } => get(&self.parameters),
+                _ => unreachable!("checked Integer"),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiError> {
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let Kind::Boolean { get, .. } = Self::variable(vr, BaseType::Boolean)?.kind else {
+                unreachable!("checked Boolean")
+            };
+            *value = get(&self.parameters);
+        }
+        Ok(())
+    }
+
+    /// Returns pointers into `self.strings`, valid until the next fmi2GetString.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<fmi2String>, FmiError> {
+        self.strings.clear();
+        for &vr in vrs {
+            let Kind::String { get, .. } = Self::variable(vr, BaseType::String)?.kind else {
+                unreachable!("checked String")
+            };
+            self.strings.push(to_c_string(&get(&self.parameters)));
+        }
+        Ok(self.strings.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    /// Whether `v` may be set now; parameters are `fixed`: only before the model is built.
+    fn check_settable(&self, v: &Variable) -> Result<(), FmiError> {
+        match v.causality() {
+            Causality::Output => Err(argument(format!(
+                "{} is an output and cannot be set",
+                v.name
+            ))),
+            Causality::Parameter if self.mode == Mode::StepComplete => Err(argument(format!(
+                "{} is a fixed parameter: set it before fmi2ExitInitializationMode (or call fmi2Reset)",
+                v.name
+            ))),
+            _ => Ok(()),
+        }
+    }
+
+    /// A parameter changed before the model was built for good: rebuild when needed.
+    fn parameters_changed(&mut self) {
+        self.system = None;
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::Real)?;
+            self.check_settable(v)?;
+            let Kind::Real {
+                unit,
+                min,
+                max,
+                access,
+            } = &v.kind
+            else {
+                unreachable!("checked Real")
+            };
+            let (lo, hi) = (min.unwrap_or(f64::MIN), max.unwrap_or(f64::MAX));
+            if !(x >= lo && x <= hi) {
+                return Err(argument(format!(
+                    "{} = {x} [{unit}] is outside its range [{lo}, {hi}]",
+                    v.name
+                )));
+            }
+            match access {
+                RealAccess::Parameter { set, .. } => {
+                    set(&mut self.parameters, x);
+                    self.parameters_changed();
+                }
+                RealAccess::Optional { set, .. } => {
+                    set(&mut self.parameters, Some(x));
+                    self.parameters_changed();
+                }
+                RealAccess::Input => {
+                    self.acceleration = x;
+                    if let Some(system) = self.system.as_mut() {
+                        system.set_acceleration(x);
+                    }
+                }
+                RealAccess::Output(_) => unreachable!("checked settable"),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        for (&vr, &i) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::Integer)?;
+            self.check_settable(v)?;
+            match v.kind {
+                Kind::Integer { min, max, set, .. } => {
+                    if !(min..=max).contains(&i) {
+                        return Err(argument(format!(
+                            "{} = {i} is outside its range [{min}, {max}]",
+                            v.name
+                        )));
+                    }
+                    set(&mut self.parameters, i);
+                }
+                Kind::Enumeration { ty, set, .. } => {
+                    if !set(&mut self.parameters, i) {
+                        return Err(argument(format!(
+                            "{} = {i} is not one of {}",
+                            v.name,
+                            ty.legend()
+                        )));
+                    }
+                }
+                _ => unreachable!("checked Integer"),
+            }
+            self.parameters_changed();
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        for (&vr, &b) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::Boolean)?;
+            self.check_settable(v)?;
+            let Kind::Boolean { set, .. } = v.kind else {
+                unreachable!("checked Boolean")
+            };
+            set(&mut self.parameters, b);
+            self.parameters_changed();
+        }
+        Ok(())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiError> {
+        for (&vr, &s) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, BaseType::String)?;
+            self.check_settable(v)?;
+            let Kind::String { set, .. } = v.kind else {
+                unreachable!("checked String")
+            };
+            set(&mut self.parameters, s).map_err(|e| argument(e.to_string()))?;
+            self.parameters_changed();
+        }
+        Ok(())
+    }
+
+    // ----- FMU state -----
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            parameters: self.parameters.clone(),
+            acceleration: self.acceleration,
+            mode: self.mode,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+            model: self.system.as_ref().map(|s| s.state()),
+        }
+    }
+
+    /// fmi2SetFMUstate: everything as it was when `snapshot` was taken. The model is rebuilt
+    /// only when the snapshot's parameters differ from those it was built with.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), FmiError> {
+        match &snapshot.model {
+            None => self.system = None,
+            Some(state) => {
+                let reuse = self
+                    .system
+                    .as_ref()
+                    .is_some_and(|s| *s.parameters() == snapshot.parameters);
+                if !reuse {
+                    self.system = None;
+                    self.system = Some(System::new(snapshot.parameters.clone())?);
+                }
+                let Some(system) = self.system.as_mut() else {
+                    unreachable!("just built")
+                };
+                system.restore(state)?;
+                system.set_acceleration(snapshot.acceleration);
+                self.outputs = system.outputs();
+            }
+        }
+        self.parameters = snapshot.parameters.clone();
+        self.acceleration = snapshot.acceleration;
+        self.mode = snapshot.mode;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.time = snapshot.time;
+        if self.system.is_none() {
+            self.outputs = Outputs::default();
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,240 @@
+//! `modelDescription.xml`, written from the variable table. The committed
+//! `modelDescription/modelDescription.xml` is this text (a test fails when they drift), and the
+//! GUID is a hash of it, so any change to the interface changes the GUID.
+
+use std::fmt::Write;
+use std::sync::LazyLock;
+
+use super::logging::Category;
+use super::variables::{Causality, Kind, TABLE, UNITS, fmt_real};
+use super::variables::{ROUGHNESS, TRACK_MODEL, VEHICLE_MODEL};
+use crate::model::Parameters;
+
+pub const MODEL_IDENTIFIER: &str = "TrainTrackBridge";
+
+/// Communication step of the DefaultExperiment [s].
+pub const DEFAULT_STEP_SIZE: f64 = 0.01;
+
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+static XML: LazyLock<(String, String)> = LazyLock::new(|| {
+    let draft = render(GUID_PLACEHOLDER);
+    let h = fnv1a_128(draft.as_bytes());
+    let guid = format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        (h >> 96) as u32,
+        (h >> 80) as u16,
+        (h >> 64) as u16,
+        (h >> 48) as u16,
+        h & 0xffff_ffff_ffff
+    );
+    (render(&guid), guid)
+});
+
+/// The model description, exactly as the FMU ships it.
+pub fn xml() -> &'static str {
+    &XML.0
+}
+
+/// The GUID fmi2Instantiate checks.
+pub fn guid() -> &'static str {
+    &XML.1
+}
+
+/// FNV-1a, 128 bit: a fixed, documented hash (std's hasher may change between Rust releases).
+fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
+    const PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
+}
+
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+fn render(guid: &str) -> String {
+    let mut x = String::new();
+    // Writing to a String cannot fail; the `let _` keep the lines short.
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        "<!-- Generated from fmu/src/fmi2/variables.rs; do not edit. -->"
+    );
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{MODEL_IDENTIFIER}" guid="{guid}"
+  description="Train-track-bridge interaction (Wouri bridge paper): vehicles, ballasted track and a multi-span deck, Newmark time integration"
+  version="{}" generationTool="railbridge-fmu {}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        env!("CARGO_PKG_VERSION"),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{MODEL_IDENTIFIER}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#
+    );
+
+    x.push_str("  <UnitDefinitions>\n");
+    for u in UNITS {
+        let mut base = String::new();
+        for (symbol, exponent) in [("kg", u.kg), ("m", u.m), ("s", u.s)] {
+            if exponent != 0 {
+                let _ = write!(base, r#" {symbol}="{exponent}""#);
+            }
+        }
+        if u.factor != 1.0 {
+            let _ = write!(base, r#" factor="{}""#, fmt_real(u.factor));
+        }
+        let _ = writeln!(
+            x,
+            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+            escape(u.name)
+        );
+    }
+    x.push_str("  </UnitDefinitions>\n");
+
+    x.push_str("  <TypeDefinitions>\n");
+    for ty in [&ROUGHNESS, &VEHICLE_MODEL, &TRACK_MODEL] {
+        let _ = writeln!(
+            x,
+            r#"    <SimpleType name="{}" description="{}">"#,
+            ty.name,
+            escape(ty.description)
+        );
+        x.push_str("      <Enumeration>\n");
+        for (name, value, description) in ty.items {
+            let _ = writeln!(
+                x,
+                r#"        <Item name="{name}" value="{value}" description="{}"/>"#,
+                escape(description)
+            );
+        }
+        x.push_str("      </Enumeration>\n    </SimpleType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+
+    x.push_str("  <LogCategories>\n");
+    for c in Category::ALL {
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name(),
+            escape(c.description())
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="0.0" stopTime="{}" stepSize="{}"/>"#,
+        fmt_real(Parameters::default().crossing_time()),
+        fmt_real(DEFAULT_STEP_SIZE)
+    );
+
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in TABLE.variables.iter().enumerate() {
+        let causality = v.causality();
+        let (variability, initial) = match causality {
+            Causality::Parameter => (r#" variability="fixed""#, r#" initial="exact""#),
+            Causality::Input => (r#" variability="continuous""#, ""),
+            Causality::Output => (r#" variability="continuous""#, r#" initial="calculated""#),
+        };
+        let _ = writeln!(x, "    <!-- {} -->", i + 1);
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}"{variability}{initial}>"#,
+            escape(v.name),
+            v.vr,
+            escape(&v.description),
+            causality.as_str()
+        );
+        let start = v
+            .start()
+            .map(|s| format!(r#" start="{}""#, escape(&s)))
+            .unwrap_or_default();
+        let element = match &v.kind {
+            Kind::Real { unit, min, max, .. } => {
+                let range = |name: &str, value: &Option<f64>| {
+                    value
+                        .map(|m| format!(r#" {name}="{}""#, fmt_real(m)))
+                        .unwrap_or_default()
+                };
+                format!(
+                    r#"<Real unit="{}"{}{}{start}/>"#,
+                    escape(unit),
+                    range("min", min),
+                    range("max", max)
+                )
+            }
+            Kind::Integer { min, max, .. } => {
+                format!(r#"<Integer min="{min}" max="{max}"{start}/>"#)
+            }
+            Kind::Enumeration { ty, .. } => {
+                format!(r#"<Enumeration declaredType="{}"{start}/>"#, ty.name)
+            }
+            Kind::Boolean { .. } => format!("<Boolean{start}/>"),
+            Kind::String { .. } => format!("<String{start}/>"),
+        };
+        let _ = writeln!(x, "      {element}");
+        x.push_str("    </ScalarVariable>\n");
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    // Outputs depend on the input only through the dynamics, never directly at a communication
+    // point: no direct feedthrough (empty dependencies). At initialization they depend on the
+    // parameters (dependencies omitted = on all knowns).
+    x.push_str("  <ModelStructure>\n    <Outputs>\n");
+    for (i, _) in TABLE
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality() == Causality::Output)
+    {
+        let _ = writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, i + 1);
+    }
+    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for (i, _) in TABLE
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality() == Causality::Output)
+    {
+        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+    }
+    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_is_stable_and_shaped_like_one() {
+        let g = guid();
+        assert_eq!(g.len(), 38, "{g}");
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert_ne!(g, GUID_PLACEHOLDER);
+        assert!(xml().contains(&format!(r#"guid="{g}""#)));
+        assert_ne!(fnv1a_128(b"a"), fnv1a_128(b"b"));
+    }
+
+    #[test]
+    fn every_output_is_in_model_structure() {
+        let n = TABLE.outputs().count();
+        assert_eq!(xml().matches(r#"dependencies="""#).count(), n);
+        assert_eq!(xml().matches("<Unknown ").count(), 2 * n);
+    }
+}

@@ -1,0 +1,644 @@
+//! The FMU's variable table: every FMI variable once, with its value reference, type, unit,
+//! range, description and how it maps onto the model's [`Parameters`] and [`Outputs`].
+//!
+//! Everything else is derived from this table: `modelDescription.xml`, the documentation page,
+//! the get/set functions and the parameter part of a serialized FMU state. Start values are read
+//! from `Parameters::default()`, so the XML cannot disagree with the model's defaults.
+
+use std::collections::HashMap;
+use std::sync::LazyLock;
+
+use crate::model::{
+    MAX_SPANS, Outputs, ParameterError, Parameters, Roughness, TrackModel, VehicleModel,
+    format_spans, parse_spans,
+};
+
+/// An FMI Enumeration type (`<SimpleType>` in TypeDefinitions).
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (item name, value, description)
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+impl EnumType {
+    /// "1 smooth, 2 german_low, 3 german_high"
+    pub fn legend(&self) -> String {
+        self.items
+            .iter()
+            .map(|(name, value, _)| format!("{value} {name}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+pub static ROUGHNESS: EnumType = EnumType {
+    name: "Roughness",
+    description: "track irregularity class (German PSD, seed eqs 1-4)",
+    items: &[
+        ("smooth", 1, "no irregularities"),
+        ("german_low", 2, "German spectrum, low disturbance"),
+        ("german_high", 3, "German spectrum, high disturbance"),
+    ],
+};
+
+pub static VEHICLE_MODEL: EnumType = EnumType {
+    name: "VehicleModel",
+    description: "how the train loads the track",
+    items: &[
+        (
+            "moving_force",
+            1,
+            "one constant vertical force P per vehicle",
+        ),
+        (
+            "sprung_mass",
+            2,
+            "mass sm_mass on spring sm_k and damper sm_c over one massless contact point",
+        ),
+        (
+            "car_10dof",
+            3,
+            "the seed's 10-DOF car (Table 1): body, two bogies, four wheelsets",
+        ),
+    ],
+};
+
+pub static TRACK_MODEL: EnumType = EnumType {
+    name: "TrackModel",
+    description: "what carries the wheels",
+    items: &[
+        (
+            "direct",
+            1,
+            "wheels run directly on the deck: no rail, no sleepers",
+        ),
+        (
+            "ballasted",
+            2,
+            "rail on fasteners, sleepers and ballast (seed Fig. 1), approaches on firm ground",
+        ),
+    ],
+};
+
+/// A unit of `<UnitDefinitions>`: name, SI base-unit exponents (kg, m, s) and factor to SI.
+pub struct Unit {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub factor: f64,
+}
+
+const fn unit(name: &'static str, kg: i32, m: i32, s: i32) -> Unit {
+    Unit {
+        name,
+        kg,
+        m,
+        s,
+        factor: 1.0,
+    }
+}
+
+/// Every unit a variable uses; the XML declares exactly these.
+pub static UNITS: &[Unit] = &[
+    unit("1", 0, 0, 0),
+    unit("m", 0, 1, 0),
+    unit("s", 0, 0, 1),
+    unit("kg", 1, 0, 0),
+    unit("kg/m", 1, -1, 0),
+    unit("kg.m2", 1, 2, 0),
+    unit("m4", 0, 4, 0),
+    unit("N", 1, 1, -2),
+    unit("N/m", 1, 0, -2),
+    unit("N.s/m", 1, 0, -1),
+    unit("Pa", 1, -1, -2),
+    unit("m/s2", 0, 1, -2),
+    Unit {
+        name: "km/h",
+        kg: 0,
+        m: 1,
+        s: -1,
+        factor: 1.0 / 3.6,
+    },
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// The FMI base type a variable is read and written with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl BaseType {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+}
+
+pub type OutputFn = Box<dyn Fn(&Outputs) -> f64 + Send + Sync>;
+
+/// How a Real variable is read and written.
+pub enum RealAccess {
+    Parameter {
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    },
+    /// A parameter that defaults to another one until the user sets it (`k_sb_ground`).
+    Optional {
+        get: fn(&Parameters) -> Option<f64>,
+        set: fn(&mut Parameters, Option<f64>),
+        /// The value in effect (what fmi2GetReal returns).
+        effective: fn(&Parameters) -> f64,
+    },
+    /// The one input, `acceleration`: held by the FMI layer and passed to the model.
+    Input,
+    Output(OutputFn),
+}
+
+/// What a variable is, by FMI type, with its access to the model.
+pub enum Kind {
+    Real {
+        unit: &'static str,
+        min: Option<f64>,
+        max: Option<f64>,
+        access: RealAccess,
+    },
+    Integer {
+        min: i32,
+        max: i32,
+        get: fn(&Parameters) -> i32,
+        set: fn(&mut Parameters, i32),
+    },
+    Enumeration {
+        ty: &'static EnumType,
+        get: fn(&Parameters) -> i32,
+        /// Returns false for a value that is not an item of the type.
+        set: fn(&mut Parameters, i32) -> bool,
+    },
+    Boolean {
+        get: fn(&Parameters) -> bool,
+        set: fn(&mut Parameters, bool),
+    },
+    String {
+        get: fn(&Parameters) -> String,
+        set: fn(&mut Parameters, &str) -> Result<(), ParameterError>,
+    },
+}
+
+pub struct Variable {
+    pub name: &'static str,
+    pub vr: u32,
+    pub description: String,
+    pub kind: Kind,
+}
+
+impl Variable {
+    pub fn causality(&self) -> Causality {
+        match &self.kind {
+            Kind::Real {
+                access: RealAccess::Input,
+                ..
+            } => Causality::Input,
+            Kind::Real {
+                access: RealAccess::Output(_),
+                ..
+            } => Causality::Output,
+            _ => Causality::Parameter,
+        }
+    }
+
+    pub fn base_type(&self) -> BaseType {
+        match self.kind {
+            Kind::Real { .. } => BaseType::Real,
+            Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
+            Kind::Boolean { .. } => BaseType::Boolean,
+            Kind::String { .. } => BaseType::String,
+        }
+    }
+
+    /// Start value as XML text (None for outputs, which are calculated).
+    pub fn start(&self) -> Option<String> {
+        let p = Parameters::default();
+        match &self.kind {
+            Kind::Real { access, .. } => match access {
+                RealAccess::Parameter { get, .. } => Some(fmt_real(get(&p))),
+                RealAccess::Optional { effective, .. } => Some(fmt_real(effective(&p))),
+                RealAccess::Input => Some(fmt_real(0.0)),
+                RealAccess::Output(_) => None,
+            },
+            Kind::Integer { get, .. } | Kind::Enumeration { get, .. } => Some(get(&p).to_string()),
+            Kind::Boolean { get, .. } => Some(get(&p).to_string()),
+            Kind::String { get, .. } => Some(get(&p)),
+        }
+    }
+}
+
+/// Shortest text that reads back to the same f64 (valid xs:double).
+pub fn fmt_real(v: f64) -> String {
+    format!("{v:?}").replace("inf", "INF")
+}
+
+/// Value references by range: parameters from 1, the input at 1000, outputs from 2000.
+pub const INPUT_ACCELERATION: u32 = 1000;
+
+/// The table, in the order of `<ModelVariables>`, plus a lookup by value reference.
+pub struct Table {
+    pub variables: Vec<Variable>,
+    by_vr: HashMap<u32, usize>,
+}
+
+impl Table {
+    pub fn get(&self, vr: u32) -> Option<&Variable> {
+        self.by_vr.get(&vr).map(|&i| &self.variables[i])
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// 1-based index in `<ModelVariables>`, as ModelStructure refers to variables.
+    pub fn index_of(&self, vr: u32) -> Option<usize> {
+        self.by_vr.get(&vr).map(|&i| i + 1)
+    }
+
+    pub fn parameters(&self) -> impl Iterator<Item = &Variable> {
+        self.variables
+            .iter()
+            .filter(|v| v.causality() == Causality::Parameter)
+    }
+
+    pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
+        self.variables
+            .iter()
+            .filter(|v| v.causality() == Causality::Output)
+    }
+}
+
+pub static TABLE: LazyLock<Table> = LazyLock::new(|| {
+    let variables = build();
+    let mut by_vr = HashMap::new();
+    for (i, v) in variables.iter().enumerate() {
+        let previous = by_vr.insert(v.vr, i);
+        assert!(previous.is_none(), "value reference {} used twice", v.vr);
+    }
+    Table { variables, by_vr }
+});
+
+fn real(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    (min, max): (f64, f64),
+    description: &str,
+    get: fn(&Parameters) -> f64,
+    set: fn(&mut Parameters, f64),
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        description: description.to_string(),
+        kind: Kind::Real {
+            unit,
+            min: Some(min),
+            max: Some(max),
+            access: RealAccess::Parameter { get, set },
+        },
+    }
+}
+
+fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: String,
+    get: OutputFn,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        description,
+        kind: Kind::Real {
+            unit,
+            min: None,
+            max: None,
+            access: RealAccess::Output(get),
+        },
+    }
+}
+
+fn enumeration(
+    name: &'static str,
+    vr: u32,
+    ty: &'static EnumType,
+    get: fn(&Parameters) -> i32,
+    set: fn(&mut Parameters, i32) -> bool,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        description: format!("{}: {}", ty.description, ty.legend()),
+        kind: Kind::Enumeration { ty, get, set },
+    }
+}
+
+// Physical ranges: wide enough for any railway bridge, narrow enough to catch a unit slip.
+const FORCE: (f64, f64) = (0.0, 1.0e8);
+const STIFFNESS: (f64, f64) = (0.0, 1.0e12);
+const DAMPING: (f64, f64) = (0.0, 1.0e9);
+const MODULUS: (f64, f64) = (0.0, 1.0e12);
+
+#[rustfmt::skip]
+fn build() -> Vec<Variable> {
+    let mut v = vec![
+        // --- the run ---
+        real("speed", 1, "km/h", (0.0, 600.0), "train speed at t = 0",
+            |p| p.speed, |p, x| p.speed = x),
+        enumeration("roughness", 2, &ROUGHNESS,
+            |p| p.roughness as i32, |p, i| Roughness::from_index(i).map(|r| p.roughness = r).is_some()),
+        Variable { name: "seed", vr: 3,
+            description: "irregularity sample; the same seed gives a bit-identical run".into(),
+            kind: Kind::Integer { min: 0, max: i32::MAX, get: |p| p.seed, set: |p, i| p.seed = i } },
+        enumeration("vehicle_model", 4, &VEHICLE_MODEL,
+            |p| p.vehicle_model as i32, |p, i| VehicleModel::from_index(i).map(|m| p.vehicle_model = m).is_some()),
+        enumeration("track_model", 5, &TRACK_MODEL,
+            |p| p.track_model as i32, |p, i| TrackModel::from_index(i).map(|m| p.track_model = m).is_some()),
+        Variable { name: "n_vehicles", vr: 6,
+            description: "number of identical cars in the train".into(),
+            kind: Kind::Integer { min: 1, max: 100, get: |p| p.n_vehicles, set: |p, i| p.n_vehicles = i } },
+        real("vehicle_spacing", 7, "m", (0.0, 1000.0), "distance between the centres of consecutive cars",
+            |p| p.vehicle_spacing, |p, x| p.vehicle_spacing = x),
+        // --- moving_force ---
+        real("P", 8, "N", FORCE, "moving_force vehicle: the constant vertical force (downward positive)",
+            |p| p.p, |p, x| p.p = x),
+        // --- sprung_mass ---
+        real("sm_mass", 9, "kg", (0.0, 1.0e6), "sprung_mass vehicle: the mass",
+            |p| p.sm_mass, |p, x| p.sm_mass = x),
+        real("sm_k", 10, "N/m", STIFFNESS, "sprung_mass vehicle: spring stiffness",
+            |p| p.sm_k, |p, x| p.sm_k = x),
+        real("sm_c", 11, "N.s/m", DAMPING, "sprung_mass vehicle: damping coefficient",
+            |p| p.sm_c, |p, x| p.sm_c = x),
+        // --- car_10dof (seed Table 1) ---
+        real("m_c", 12, "kg", (0.0, 1.0e6), "car_10dof: car-body mass",
+            |p| p.m_c, |p, x| p.m_c = x),
+        real("I_c", 13, "kg.m2", (0.0, 1.0e9), "car_10dof: car-body pitch inertia",
+            |p| p.i_c, |p, x| p.i_c = x),
+        real("l_c", 14, "m", (0.0, 50.0), "car_10dof: half distance between the bogie centres",
+            |p| p.l_c, |p, x| p.l_c = x),
+        real("l_b", 15, "m", (0.0, 10.0), "car_10dof: half wheelbase of a bogie",
+            |p| p.l_b, |p, x| p.l_b = x),
+        real("k_p", 16, "N/m", STIFFNESS, "car_10dof: primary suspension stiffness (per axle)",
+            |p| p.k_p, |p, x| p.k_p = x),
+        real("c_p", 17, "N.s/m", DAMPING, "car_10dof: primary suspension damping (per axle)",
+            |p| p.c_p, |p, x| p.c_p = x),
+        real("k_s", 18, "N/m", STIFFNESS, "car_10dof: secondary suspension stiffness (per bogie)",
+            |p| p.k_s, |p, x| p.k_s = x),
+        real("c_s", 19, "N.s/m", DAMPING, "car_10dof: secondary suspension damping (per bogie)",
+            |p| p.c_s, |p, x| p.c_s = x),
+        real("m_b", 20, "kg", (0.0, 1.0e5), "car_10dof: bogie mass",
+            |p| p.m_b, |p, x| p.m_b = x),
+        real("I_b", 21, "kg.m2", (0.0, 1.0e7),
+            "car_10dof: bogie pitch inertia (seed Table 1; the deck's second moment of area is I_be)",
+            |p| p.i_b, |p, x| p.i_b = x),
+        real("m_w", 22, "kg", (0.0, 1.0e5), "car_10dof: wheelset mass",
+            |p| p.m_w, |p, x| p.m_w = x),
+        // --- rail (seed Table 2) ---
+        real("E_r", 23, "Pa", MODULUS, "rail: Young's modulus",
+            |p| p.e_r, |p, x| p.e_r = x),
+        real("I_r", 24, "m4", (0.0, 1.0), "rail: second moment of area",
+            |p| p.i_r, |p, x| p.i_r = x),
+        real("m_r", 25, "kg/m", (0.0, 1.0e3), "rail: mass per unit length",
+            |p| p.m_r, |p, x| p.m_r = x),
+        real("l_re", 26, "m", (0.0, 10.0),
+            "rail element length (with the ballasted track, l_be must be an integer multiple of l_re)",
+            |p| p.l_re, |p, x| p.l_re = x),
+        // --- fasteners, sleepers, ballast ---
+        real("k_rs", 27, "N/m", STIFFNESS, "rail pad / fastener stiffness (per sleeper)",
+            |p| p.k_rs, |p, x| p.k_rs = x),
+        real("c_rs", 28, "N.s/m", DAMPING, "rail pad / fastener damping (per sleeper)",
+            |p| p.c_rs, |p, x| p.c_rs = x),
+        real("k_sb", 29, "N/m", STIFFNESS, "ballast stiffness under a sleeper, on the bridge",
+            |p| p.k_sb, |p, x| p.k_sb = x),
+        real("c_sb", 30, "N.s/m", DAMPING, "ballast damping under a sleeper, on the bridge",
+            |p| p.c_sb, |p, x| p.c_sb = x),
+        real("m_s", 31, "kg", (0.0, 1.0e4), "sleeper mass",
+            |p| p.m_s, |p, x| p.m_s = x),
+        real("l_sp", 32, "m", (0.0, 10.0), "sleeper spacing",
+            |p| p.l_sp, |p, x| p.l_sp = x),
+        Variable { name: "k_sb_ground", vr: 33,
+            description: "ballast/subgrade stiffness off the bridge (approaches on firm ground); defaults to k_sb".into(),
+            kind: Kind::Real { unit: "N/m", min: Some(STIFFNESS.0), max: Some(STIFFNESS.1),
+                access: RealAccess::Optional { get: |p| p.k_sb_ground, set: |p, x| p.k_sb_ground = x,
+                    effective: |p| p.k_sb_ground() } } },
+        Variable { name: "c_sb_ground", vr: 34,
+            description: "ballast/subgrade damping off the bridge (approaches on firm ground); defaults to c_sb".into(),
+            kind: Kind::Real { unit: "N.s/m", min: Some(DAMPING.0), max: Some(DAMPING.1),
+                access: RealAccess::Optional { get: |p| p.c_sb_ground, set: |p, x| p.c_sb_ground = x,
+                    effective: |p| p.c_sb_ground() } } },
+        // --- deck ---
+        real("E_b", 35, "Pa", MODULUS,
+            "deck Young's modulus (the seed's Table 2 prints 40.52e6 N/m2; 40.52e9 matches its reported deflections)",
+            |p| p.e_b, |p, x| p.e_b = x),
+        real("I_be", 36, "m4", (0.0, 1.0e4),
+            "deck second moment of area (seed Table 2's I_be; I_b is the bogie's pitch inertia)",
+            |p| p.i_be, |p, x| p.i_be = x),
+        real("m_be", 37, "kg/m", (0.0, 1.0e7), "deck mass per unit length",
+            |p| p.m_be, |p, x| p.m_be = x),
+        real("xi_b", 38, "1", (0.0, 1.0), "deck damping ratio of the Rayleigh damping (seed eqs 48-50)",
+            |p| p.xi_b, |p, x| p.xi_b = x),
+        real("l_be", 39, "m", (0.0, 1000.0), "deck element length",
+            |p| p.l_be, |p, x| p.l_be = x),
+        Variable { name: "spans", vr: 40,
+            description: "span lengths [m], left to right, separated by spaces".into(),
+            kind: Kind::String { get: |p| format_spans(&p.spans),
+                set: |p, s| { p.spans = parse_spans(s)?; Ok(()) } } },
+        Variable { name: "continuous", vr: 41,
+            description: "true: one girder continuous over the piers; false: a chain of simply supported spans".into(),
+            kind: Kind::Boolean { get: |p| p.continuous, set: |p, b| p.continuous = b } },
+        real("approach_length", 42, "m", (0.0, 10000.0),
+            "track on firm ground before and after the bridge; at t = 0 the first axle stands at x = -approach_length",
+            |p| p.approach_length, |p, x| p.approach_length = x),
+        // --- integration ---
+        real("dt", 43, "s", (1.0e-6, 0.1),
+            "internal Newmark time step (fixed); fmi2DoStep integrates exactly to t + h with any h > 0",
+            |p| p.dt, |p, x| p.dt = x),
+        real("newmark_beta", 44, "1", (0.25, 1.0), "Newmark beta (0.25: average acceleration)",
+            |p| p.newmark_beta, |p, x| p.newmark_beta = x),
+        real("newmark_gamma", 45, "1", (0.5, 1.0), "Newmark gamma",
+            |p| p.newmark_gamma, |p, x| p.newmark_gamma = x),
+        // --- irregularities ---
+        real("lambda_min", 46, "m", (0.0, 1000.0), "shortest irregularity wavelength",
+            |p| p.lambda_min, |p, x| p.lambda_min = x),
+        real("lambda_max", 47, "m", (0.0, 10000.0), "longest irregularity wavelength",
+            |p| p.lambda_max, |p, x| p.lambda_max = x),
+        Variable { name: "lateral_terms", vr: 48,
+            description: "include the seed's lateral terms of eqs 62-63 (alignment, gauge, Kalker f22) in the vertical model".into(),
+            kind: Kind::Boolean { get: |p| p.lateral_terms, set: |p, b| p.lateral_terms = b } },
+        real("conicity", 49, "1", (0.0, 1.0), "wheel conicity / rail inclination lambda of eq. 62",
+            |p| p.conicity, |p, x| p.conicity = x),
+        real("b0", 50, "m", (0.0, 5.0), "half distance between the rail contact points (eqs 3 and 62)",
+            |p| p.b0, |p, x| p.b0 = x),
+        real("f22", 51, "N", (0.0, 1.0e10), "Kalker lateral creep coefficient f22 of eq. 63",
+            |p| p.f22, |p, x| p.f22 = x),
+        // --- the input ---
+        Variable { name: "acceleration", vr: INPUT_ACCELERATION,
+            description: "longitudinal acceleration of the train (braking < 0); may change between steps".into(),
+            kind: Kind::Real { unit: "m/s2", min: Some(-20.0), max: Some(20.0), access: RealAccess::Input } },
+    ];
+
+    // --- the outputs (downward / compression positive) ---
+    for (k, name) in DECK_W.into_iter().enumerate() {
+        v.push(output(name, 2001 + k as u32, "m",
+            format!("deck deflection at the middle of span {} (0 where there is no span {})", k + 1, k + 1),
+            Box::new(move |o| o.deck_w[k])));
+    }
+    for (k, name) in DECK_A.into_iter().enumerate() {
+        v.push(output(name, 2011 + k as u32, "m/s2",
+            format!("deck acceleration at the middle of span {} (0 where there is no span {})", k + 1, k + 1),
+            Box::new(move |o| o.deck_a[k])));
+    }
+    v.push(output("rail_w_front", 2021, "m",
+        "rail deflection under the first axle (direct track: deck deflection)".into(),
+        Box::new(|o| o.rail_w_front)));
+    v.push(output("rail_a_front", 2022, "m/s2",
+        "rail acceleration under the first axle (direct track: deck acceleration)".into(),
+        Box::new(|o| o.rail_a_front)));
+    v.push(output("car_a", 2023, "m/s2",
+        "car-body vertical acceleration of the first vehicle (car_10dof, sprung_mass)".into(),
+        Box::new(|o| o.car_a)));
+    for (h, name) in CONTACT_FORCE.into_iter().enumerate() {
+        v.push(output(name, 2031 + h as u32, "N",
+            format!("wheel-rail (direct track: wheel-deck) contact force of axle {} of the first vehicle, compression positive", h + 1),
+            Box::new(move |o| o.contact_force[h])));
+    }
+    v.push(output("front_x", 2041, "m", "position of the first axle (x = 0 at the left abutment)".into(),
+        Box::new(|o| o.front_x)));
+    v.push(output("train_speed", 2042, "km/h", "current train speed".into(),
+        Box::new(|o| o.speed * 3.6)));
+    v.push(output("deck_w_max", 2051, "m", "running maximum of |deck deflection| over all deck nodes".into(),
+        Box::new(|o| o.deck_w_max)));
+    v.push(output("deck_a_max", 2052, "m/s2", "running maximum of |deck acceleration| over all deck nodes".into(),
+        Box::new(|o| o.deck_a_max)));
+    v.push(output("rail_w_max", 2053, "m", "running maximum of |rail deflection| over all rail nodes".into(),
+        Box::new(|o| o.rail_w_max)));
+    v.push(output("car_a_max", 2054, "m/s2", "running maximum of |car-body acceleration| of the first vehicle".into(),
+        Box::new(|o| o.car_a_max)));
+    v
+}
+
+const DECK_W: [&str; MAX_SPANS] = [
+    "deck_w[1]",
+    "deck_w[2]",
+    "deck_w[3]",
+    "deck_w[4]",
+    "deck_w[5]",
+    "deck_w[6]",
+    "deck_w[7]",
+    "deck_w[8]",
+];
+const DECK_A: [&str; MAX_SPANS] = [
+    "deck_a[1]",
+    "deck_a[2]",
+    "deck_a[3]",
+    "deck_a[4]",
+    "deck_a[5]",
+    "deck_a[6]",
+    "deck_a[7]",
+    "deck_a[8]",
+];
+const CONTACT_FORCE: [&str; 4] = [
+    "contact_force[1]",
+    "contact_force[2]",
+    "contact_force[3]",
+    "contact_force[4]",
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_units_declared() {
+        let mut names = std::collections::HashSet::new();
+        for v in &TABLE.variables {
+            assert!(names.insert(v.name), "{} twice", v.name);
+            if let Kind::Real { unit, .. } = v.kind {
+                assert!(
+                    UNITS.iter().any(|u| u.name == unit),
+                    "{}: unit {unit} undeclared",
+                    v.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_parameter_round_trips_through_its_accessors() {
+        // Set each Real parameter to a value inside its range and read it back: catches a
+        // getter and setter wired to different fields.
+        for v in TABLE.parameters() {
+            let mut p = Parameters::default();
+            if let Kind::Real {
+                min,
+                max,
+                access: RealAccess::Parameter { get, set },
+                ..
+            } = &v.kind
+            {
+                let x = 0.37 * min.unwrap() + 0.63 * max.unwrap();
+                set(&mut p, x);
+                assert_eq!(get(&p), x, "{}", v.name);
+                let mut q = Parameters::default();
+                set(&mut q, x);
+                assert_eq!(p, q);
+                assert_ne!(p, Parameters::default(), "{} changes nothing", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn start_values_lie_in_the_declared_ranges() {
+        for v in &TABLE.variables {
+            if let (
+                Kind::Real {
+                    min: Some(min),
+                    max: Some(max),
+                    ..
+                },
+                Some(start),
+            ) = (&v.kind, v.start())
+            {
+                let s: f64 = start.parse().unwrap();
+                assert!(
+                    *min <= s && s <= *max,
+                    "{}: {s} outside [{min}, {max}]",
+                    v.name
+                );
+            }
+        }
+    }
+}

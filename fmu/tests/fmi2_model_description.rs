@@ -1,0 +1,182 @@
+//! The committed `modelDescription/modelDescription.xml` and
+//! `modelDescription/documentation/index.html` are exactly what the variable table generates,
+//! and the table says everything the standard and the users need.
+//!
+//! After an intended change of the interface (or of a default), regenerate both with
+//! `RAILBRIDGE_BLESS=1 cargo test -p railbridge-fmu --test fmi2_model_description`
+//! and commit them.
+
+use std::path::PathBuf;
+
+use railbridge_fmu::fmi2::documentation;
+use railbridge_fmu::fmi2::model_description::{self, guid};
+use railbridge_fmu::fmi2::variables::{Causality, Kind, TABLE};
+
+fn committed(relative: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../modelDescription")
+        .join(relative)
+}
+
+fn check_or_bless(relative: &str, generated: &str) {
+    let path = committed(relative);
+    if std::env::var_os("RAILBRIDGE_BLESS").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, generated).unwrap();
+        return;
+    }
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        on_disk == generated,
+        "{} differs from what fmu/src/fmi2 generates; if the change is intended, run\n  \
+         RAILBRIDGE_BLESS=1 cargo test -p railbridge-fmu --test fmi2_model_description\n\
+         and commit the result",
+        path.display()
+    );
+}
+
+#[test]
+fn committed_model_description_is_generated() {
+    check_or_bless("modelDescription.xml", model_description::xml());
+}
+
+#[test]
+fn committed_documentation_is_generated() {
+    check_or_bless("documentation/index.html", &documentation::html());
+}
+
+#[test]
+fn every_parameter_has_unit_description_and_range() {
+    for v in TABLE.parameters() {
+        assert!(v.description.len() > 10, "{}: description too thin", v.name);
+        match &v.kind {
+            Kind::Real { unit, min, max, .. } => {
+                assert!(!unit.is_empty(), "{}", v.name);
+                let (min, max) = (min.expect(v.name), max.expect(v.name));
+                assert!(min < max, "{}", v.name);
+            }
+            Kind::Integer { min, max, .. } => assert!(min < max, "{}", v.name),
+            Kind::Enumeration { .. } | Kind::Boolean { .. } | Kind::String { .. } => {}
+        }
+    }
+}
+
+#[test]
+fn the_contract_names_are_all_there() {
+    // DESIGN.md §1, plus the agreed extras.
+    let parameters = [
+        "speed",
+        "roughness",
+        "seed",
+        "vehicle_model",
+        "track_model",
+        "n_vehicles",
+        "vehicle_spacing",
+        "P",
+        "sm_mass",
+        "sm_k",
+        "sm_c",
+        "m_c",
+        "I_c",
+        "l_c",
+        "l_b",
+        "k_p",
+        "c_p",
+        "k_s",
+        "c_s",
+        "m_b",
+        "I_b",
+        "m_w",
+        "E_r",
+        "I_r",
+        "m_r",
+        "l_re",
+        "k_rs",
+        "c_rs",
+        "k_sb",
+        "c_sb",
+        "m_s",
+        "l_sp",
+        "k_sb_ground",
+        "c_sb_ground",
+        "E_b",
+        "I_be",
+        "m_be",
+        "xi_b",
+        "l_be",
+        "spans",
+        "continuous",
+        "approach_length",
+        "dt",
+        "newmark_beta",
+        "newmark_gamma",
+        "lambda_min",
+        "lambda_max",
+        "lateral_terms",
+        "conicity",
+        "b0",
+        "f22",
+    ];
+    let mut outputs: Vec<String> = (1..=8)
+        .flat_map(|k| [format!("deck_w[{k}]"), format!("deck_a[{k}]")])
+        .chain((1..=4).map(|h| format!("contact_force[{h}]")))
+        .collect();
+    for name in [
+        "rail_w_front",
+        "rail_a_front",
+        "car_a",
+        "front_x",
+        "train_speed",
+        "deck_w_max",
+        "deck_a_max",
+        "rail_w_max",
+        "car_a_max",
+    ] {
+        outputs.push(name.to_string());
+    }
+    for name in parameters {
+        let v = TABLE
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality(), Causality::Parameter, "{name}");
+    }
+    for name in &outputs {
+        let v = TABLE
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality(), Causality::Output, "{name}");
+    }
+    assert_eq!(
+        TABLE.by_name("acceleration").map(|v| v.causality()),
+        Some(Causality::Input)
+    );
+    assert_eq!(
+        TABLE.variables.len(),
+        parameters.len() + outputs.len() + 1,
+        "unexpected extra variables"
+    );
+}
+
+#[test]
+fn xml_header_declares_the_contract() {
+    let xml = model_description::xml();
+    for needle in [
+        r#"fmiVersion="2.0""#,
+        r#"modelIdentifier="TrainTrackBridge""#,
+        r#"variableNamingConvention="structured""#,
+        r#"canHandleVariableCommunicationStepSize="true""#,
+        r#"canGetAndSetFMUstate="true""#,
+        r#"canSerializeFMUstate="true""#,
+        r#"<Unit name="km/h"><BaseUnit m="1" s="-1" factor="0.2777777777777778"/></Unit>"#,
+        r#"<SimpleType name="Roughness""#,
+        r#"<SimpleType name="VehicleModel""#,
+        r#"<SimpleType name="TrackModel""#,
+        "<LogCategories>",
+        "<DefaultExperiment",
+    ] {
+        assert!(xml.contains(needle), "missing {needle}");
+    }
+    assert!(xml.contains(&format!(r#"guid="{}""#, guid())));
+    let stop = railbridge_fmu::model::Parameters::default().crossing_time();
+    assert!(xml.contains(&format!(r#"stopTime="{stop:?}""#)));
+}
