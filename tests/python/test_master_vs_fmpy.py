@@ -159,13 +159,13 @@ def test_type_mix_set_of_every_type(tmp_path, assignments, values):
 def libpython() -> Path:
     """The shared libpython of this interpreter. pythonfmu's Linux binary does not link it: its
     Python symbols must already be in the process (fmpy runs inside Python, a Rust master does
-    not), so the master is started with LD_PRELOAD of this library, as pythonfmu's maintainers
-    advise for non-Python hosts."""
-    library = sysconfig.get_config_var("INSTSONAME") or ""
-    path = Path(sysconfig.get_config_var("LIBDIR") or "") / library
-    if not sysconfig.get_config_var("Py_ENABLE_SHARED") or not path.is_file():
-        pytest.skip(f"this Python ({sys.executable}) has no shared libpython to preload")
-    return path
+    not), so, as pythonfmu's README says for non-Python hosts on Linux, the master is started
+    with LD_PRELOAD of this library."""
+    libdir = Path(sysconfig.get_config_var("LIBDIR") or "")
+    for name in (sysconfig.get_config_var("INSTSONAME"), sysconfig.get_config_var("LDLIBRARY")):
+        if name and ".so" in name and (libdir / name).is_file():
+            return libdir / name
+    pytest.skip(f"this Python ({sys.executable}) has no shared libpython in {libdir} to preload")
 
 
 def test_pythonfmu_export_matches_fmpy(tmp_path):
