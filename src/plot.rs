@@ -228,6 +228,20 @@ mod tests {
     }
 
     #[test]
+    fn draws_without_text_when_there_is_no_font() {
+        let mut pixels = vec![0u8; 200 * 100 * 3];
+        {
+            let root = BitMapBackend::with_buffer(&mut pixels, (200, 100)).into_drawing_area();
+            let y = [0.0, 1.0, 0.5];
+            draw(&root, "t", "time", &[0.0, 1.0, 2.0], &[("y", &y[..])], false).unwrap();
+            root.present().unwrap();
+        }
+        // White background with the frame and the line drawn on it.
+        assert!(pixels.iter().any(|p| *p != 255));
+        assert!(pixels.iter().filter(|p| **p == 255).count() > pixels.len() / 2);
+    }
+
+    #[test]
     fn flat_and_empty_ranges_are_widened() {
         assert_eq!(finite_range([2.0, 2.0].iter()), (1.8, 2.2));
         assert_eq!(finite_range([f64::NAN].iter()), (0.0, 1.0));

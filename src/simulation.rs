@@ -613,11 +613,14 @@ pub(crate) struct Progress {
     started: Instant,
     enabled: bool,
     total: u64,
+    unit: &'static str,
 }
 
 impl Progress {
-    pub(crate) fn new(enabled: bool, total: u64) -> Self {
+    /// A bar to `total` `unit`s (e.g. "steps"), enabled or not.
+    pub(crate) fn new(enabled: bool, total: u64, unit: &'static str) -> Self {
         Progress {
+            unit,
             bar: None,
             started: Instant::now(),
             enabled: enabled && std::io::stdout().is_terminal() && std::io::stderr().is_terminal(),
@@ -629,10 +632,12 @@ impl Progress {
         if let Some(bar) = &self.bar {
             bar.set_position(position);
         } else if self.enabled && self.started.elapsed() > Duration::from_secs(1) {
-            let bar = indicatif::ProgressBar::new(self.total);
-            if let Ok(style) = indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {pos}/{len} steps, eta {eta}",
-            ) {
+            let bar = indicatif::ProgressBar::new(self.total).with_elapsed(self.started.elapsed());
+            let template = format!(
+                "{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {}, eta {{eta}}",
+                self.unit
+            );
+            if let Ok(style) = indicatif::ProgressStyle::with_template(&template) {
                 bar.set_style(style.progress_chars("=> "));
             }
             bar.set_position(position);
@@ -688,7 +693,7 @@ pub fn simulate(fmu: &Arc<Fmu>, options: &SimulationOptions) -> Result<Simulatio
     let h = experiment.step;
     let stop = experiment.stop_time;
     let total_steps = ((stop - start) / h).round().max(0.0) as u64;
-    let mut progress = Progress::new(options.progress, total_steps);
+    let mut progress = Progress::new(options.progress, total_steps, "steps");
     let mut time = start;
     let mut n_steps: u64 = 0;
     loop {

@@ -195,6 +195,7 @@ pub fn sweep(
     let progress = Mutex::new(simulation::Progress::new(
         base.progress,
         points.len() as u64,
+        "runs",
     ));
     let done = std::sync::atomic::AtomicU64::new(0);
 
