@@ -2,12 +2,19 @@
 //! FMI in it. The entry point is [`System`]: build it from [`Parameters`], advance it to any
 //! time, read [`Outputs`], save and restore its [`State`].
 
+mod beam;
+mod contact;
+mod deck;
 pub mod irregularity;
+mod newmark;
 pub mod parameters;
+mod sparse;
 mod system;
+mod track;
+mod vehicle;
 
 pub use parameters::{
     DEFAULT_DT, GRAVITY, ParameterError, Parameters, Roughness, TrackModel, VehicleModel,
     format_spans, parse_spans,
 };
-pub use system::{BuildError, Outputs, State, StateError, StepError, System, MAX_SPANS};
+pub use system::{BuildError, MAX_SPANS, Outputs, State, StateError, StepError, System};

@@ -144,6 +144,10 @@ pub struct Parameters {
     /// The seed's lateral terms of eqs 62–63 (alignment, gauge, Kalker f22) in the vertical
     /// model. Off by default: see docs/model.md.
     pub lateral_terms: bool,
+    /// Keep the convective terms of the wheels' kinematics (a wheel at x(t) on a moving rail
+    /// has ẏ_w = N Ẋ + v N′X and ÿ_w = N Ẍ + 2v N′Ẋ + v² N″X): on by default; off reproduces
+    /// the seed's formulation (docs/model.md says what that omission costs).
+    pub convective_terms: bool,
     /// Rail inclination / conicity λ of eq. 62 [-].
     pub conicity: f64,
     /// Half distance between the rail contact points b0 of eqs 3 and 62 [m].
@@ -203,6 +207,7 @@ impl Default for Parameters {
             lambda_min: 1.0,
             lambda_max: 80.0,
             lateral_terms: false,
+            convective_terms: true,
             conicity: 0.05,
             b0: 0.75,
             f22: 9.43e6,
@@ -392,7 +397,11 @@ impl Parameters {
         }
         positive("dt", self.dt)?;
         if !(self.newmark_gamma.is_finite() && self.newmark_gamma >= 0.5) {
-            return Err(invalid("newmark_gamma", self.newmark_gamma, "must be >= 0.5"));
+            return Err(invalid(
+                "newmark_gamma",
+                self.newmark_gamma,
+                "must be >= 0.5",
+            ));
         }
         let beta_min = 0.25 * (self.newmark_gamma + 0.5).powi(2);
         if !(self.newmark_beta.is_finite() && self.newmark_beta >= beta_min - 1e-12) {
@@ -459,7 +468,8 @@ mod tests {
 
     #[test]
     fn bad_values_name_the_parameter() {
-        let cases: Vec<(Box<dyn Fn(&mut Parameters)>, &str)> = vec![
+        type Mutation = Box<dyn Fn(&mut Parameters)>;
+        let cases: Vec<(Mutation, &str)> = vec![
             (Box::new(|p| p.m_c = -1.0), "m_c"),
             (Box::new(|p| p.k_rs = 0.0), "k_rs"),
             (Box::new(|p| p.e_b = f64::NAN), "E_b"),
@@ -481,9 +491,15 @@ mod tests {
 
     #[test]
     fn spans_parse_and_reject_garbage() {
-        assert_eq!(parse_spans(" 23 91  129.5 ").unwrap(), vec![23.0, 91.0, 129.5]);
+        assert_eq!(
+            parse_spans(" 23 91  129.5 ").unwrap(),
+            vec![23.0, 91.0, 129.5]
+        );
         assert!(parse_spans("").is_err());
         assert!(parse_spans("12 abc").is_err());
-        assert_eq!(parse_spans(&format_spans(&[1.5, 2.0])).unwrap(), vec![1.5, 2.0]);
+        assert_eq!(
+            parse_spans(&format_spans(&[1.5, 2.0])).unwrap(),
+            vec![1.5, 2.0]
+        );
     }
 }

@@ -1,11 +1,26 @@
-//! TEMPORARY STUB of the public API while the physics lands: it advances time and moves the
-//! train, nothing else. Replaced by the real coupled model.
+//! The coupled train–track–bridge system (seed eq. 13): scenario set-up (geometry, train,
+//! track), the static equilibrium at t = 0, Newmark stepping with moving contacts, the
+//! outputs, and the state that can be saved and restored bit for bit.
+//!
+//! Unknowns: deck DOFs, then rail and sleeper DOFs (ballasted track), then vehicle DOFs.
+//! Everything in SI; displacements, accelerations and forces positive downward.
 
-use super::parameters::{ParameterError, Parameters};
+use super::contact::{ContactSolver, Coupling};
+use super::deck::{Deck, ShapeVec};
+use super::irregularity::{Irregularity, Profile};
+use super::newmark::Newmark;
+use super::parameters::{ParameterError, Parameters, TrackModel};
+use super::sparse::{Assembly, Csr};
+use super::track::Track;
+use super::vehicle::Train;
 use thiserror::Error;
 
 /// Spans reported in the `deck_w[k]`/`deck_a[k]` outputs.
 pub const MAX_SPANS: usize = 8;
+
+/// Track modelled beyond the train's farthest reach at either end [m], so that the free rail
+/// ends are far from every wheel (the rail's characteristic length is ~1 m).
+const TRACK_MARGIN: f64 = 20.0;
 
 #[derive(Debug, Error)]
 pub enum BuildError {
@@ -21,6 +36,15 @@ pub enum StepError {
     Backwards { now: f64, target: f64 },
     #[error("requested time {0} is not finite")]
     NotFinite(f64),
+    #[error(
+        "at t = {t} s an axle reached x = {x} m, beyond the modelled track ({start} .. {end} m): stop the run earlier or lengthen approach_length"
+    )]
+    OffTrack {
+        t: f64,
+        x: f64,
+        start: f64,
+        end: f64,
+    },
     #[error("numerical failure at t = {t} s: {why}")]
     Numerical { t: f64, why: String },
 }
@@ -52,6 +76,7 @@ pub struct Outputs {
     pub front_x: f64,
     /// Current train speed [m/s].
     pub speed: f64,
+    /// Running envelopes of |·| over all nodes and the time so far.
     pub deck_w_max: f64,
     pub deck_a_max: f64,
     pub rail_w_max: f64,
@@ -65,54 +90,409 @@ pub struct State {
     pub(crate) front_x: f64,
     pub(crate) speed: f64,
     pub(crate) acceleration: f64,
+    /// [deck_w_max, deck_a_max, rail_w_max, car_a_max]
+    pub(crate) envelopes: [f64; 4],
+    pub(crate) x: Vec<f64>,
+    pub(crate) v: Vec<f64>,
+    pub(crate) a: Vec<f64>,
 }
+
+const STATE_MAGIC: &[u8; 8] = b"RBSTATE1";
 
 impl State {
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut out = Vec::new();
-        for v in [self.time, self.front_x, self.speed, self.acceleration] {
+        let n = self.x.len();
+        let mut out = Vec::with_capacity(16 + 8 * (8 + 3 * n));
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&(n as u64).to_le_bytes());
+        let scalars = [self.time, self.front_x, self.speed, self.acceleration];
+        for v in scalars
+            .iter()
+            .chain(&self.envelopes)
+            .chain(&self.x)
+            .chain(&self.v)
+            .chain(&self.a)
+        {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out
     }
 
     pub fn from_bytes(bytes: &[u8]) -> Result<State, StateError> {
-        if bytes.len() != 32 {
-            return Err(StateError::Malformed(format!("{} bytes", bytes.len())));
+        if bytes.len() < 16 || &bytes[..8] != STATE_MAGIC {
+            return Err(StateError::Malformed("not a railbridge model state".into()));
         }
-        let f = |i: usize| {
-            let mut b = [0u8; 8];
-            b.copy_from_slice(&bytes[8 * i..8 * i + 8]);
-            f64::from_le_bytes(b)
-        };
+        let mut n_bytes = [0u8; 8];
+        n_bytes.copy_from_slice(&bytes[8..16]);
+        let n = u64::from_le_bytes(n_bytes) as usize;
+        let expected = n
+            .checked_mul(3)
+            .and_then(|k| k.checked_add(8))
+            .and_then(|k| k.checked_mul(8))
+            .and_then(|k| k.checked_add(16));
+        if expected != Some(bytes.len()) {
+            return Err(StateError::Malformed(format!(
+                "{} bytes for {n} unknowns",
+                bytes.len()
+            )));
+        }
+        let values: Vec<f64> = bytes[16..]
+            .chunks_exact(8)
+            .map(|c| {
+                let mut b = [0u8; 8];
+                b.copy_from_slice(c);
+                f64::from_le_bytes(b)
+            })
+            .collect();
         Ok(State {
-            time: f(0),
-            front_x: f(1),
-            speed: f(2),
-            acceleration: f(3),
+            time: values[0],
+            front_x: values[1],
+            speed: values[2],
+            acceleration: values[3],
+            envelopes: [values[4], values[5], values[6], values[7]],
+            x: values[8..8 + n].to_vec(),
+            v: values[8 + n..8 + 2 * n].to_vec(),
+            a: values[8 + 2 * n..8 + 3 * n].to_vec(),
         })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
     }
 }
 
-pub struct System {
+/// What never changes during a run.
+struct Model {
     params: Parameters,
+    deck: Deck,
+    track: Option<Track>,
+    train: Train,
+    irregularity: Irregularity,
+    /// Track/deck DOFs; vehicle DOFs follow.
+    n_t: usize,
+    m_t: Csr,
+    c_t: Csr,
+    k_t: Csr,
+    midspans: Vec<ShapeVec>,
+    frequencies_hz: Vec<f64>,
+    /// Farthest position any axle may reach.
+    x_limit: (f64, f64),
+}
+
+/// One axle at one instant: where it touches the track and what the track does there.
+struct Contact {
+    /// Shape functions at the contact and their x-derivatives (zero when the convective
+    /// terms are off).
+    n: ShapeVec,
+    dn: ShapeVec,
+    ddn: ShapeVec,
+    speed: f64,
+    accel: f64,
+    /// Irregularity and its time derivatives under the wheel.
+    r: f64,
+    r_dot: f64,
+    r_ddot: f64,
+    /// Force of the seed's lateral terms (eqs 62–63) on the wheel [N].
+    lateral: f64,
+}
+
+/// A factored effective stiffness for one step length.
+struct StepSolver {
+    key: u64,
+    newmark: Newmark,
+    solver: ContactSolver,
+}
+
+pub struct System {
+    model: Model,
     state: State,
+    solvers: Vec<StepSolver>,
+}
+
+impl Model {
+    fn n(&self) -> usize {
+        self.n_t + self.train.n_dofs()
+    }
+
+    /// The carrier of the wheels: the rail (ballasted) or the deck (direct).
+    fn carrier_shape(&self, x: f64) -> Option<ShapeVec> {
+        self.carrier_kinematics(x).map(|k| k[0])
+    }
+
+    fn carrier_kinematics(&self, x: f64) -> Option<[ShapeVec; 3]> {
+        match &self.track {
+            Some(track) => track.rail.kinematics_at(x),
+            None => self.deck.mesh.kinematics_at(x),
+        }
+    }
+
+    fn contact(&self, x: f64, speed: f64, accel: f64, t: f64) -> Result<Contact, StepError> {
+        if x < self.x_limit.0 || x > self.x_limit.1 {
+            return Err(StepError::OffTrack {
+                t,
+                x,
+                start: self.x_limit.0,
+                end: self.x_limit.1,
+            });
+        }
+        let [n, mut dn, mut ddn] = match self.carrier_kinematics(x) {
+            Some(k) => k,
+            None if self.track.is_none() => [ShapeVec::default(); 3], // rigid ground off the bridge
+            None => {
+                return Err(StepError::OffTrack {
+                    t,
+                    x,
+                    start: self.x_limit.0,
+                    end: self.x_limit.1,
+                });
+            }
+        };
+        let p = &self.params;
+        if !p.convective_terms {
+            dn = dn.combine(0.0, &dn, 0.0);
+            ddn = ddn.combine(0.0, &ddn, 0.0);
+        }
+        let Profile { h, dh_dx, d2h_dx2 } = self.irregularity.vertical(x);
+        let lateral = if p.lateral_terms {
+            let al = self.irregularity.alignment(x);
+            let ga = self.irregularity.gauge(x);
+            let w_axle = self.train.axles.first().map_or(0.0, |a| a.static_load);
+            w_axle * p.conicity / p.b0 * al.h + p.f22 * speed * (al.dh_dx + 0.5 * ga.dh_dx)
+        } else {
+            0.0
+        };
+        Ok(Contact {
+            n,
+            dn,
+            ddn,
+            speed,
+            accel,
+            r: h,
+            r_dot: speed * dh_dx,
+            r_ddot: speed * speed * d2h_dx2 + accel * dh_dx,
+            lateral,
+        })
+    }
+
+    fn contacts(
+        &self,
+        front_x: f64,
+        speed: f64,
+        accel: f64,
+        t: f64,
+    ) -> Result<Vec<Contact>, StepError> {
+        self.train
+            .axles
+            .iter()
+            .map(|axle| self.contact(front_x - axle.behind, speed, accel, t))
+            .collect()
+    }
+
+    /// External forces F (eqs 60–66, derived from the energies): weights, and the irregularity
+    /// acting through the primary suspension and the wheelset's inertia.
+    fn forces(&self, contacts: &[Contact], dynamic: bool, f: &mut [f64]) {
+        f.fill(0.0);
+        let (ft, fv) = f.split_at_mut(self.n_t);
+        let b = self.train.block;
+        for j in 0..self.train.n_vehicles {
+            fv[j * b..(j + 1) * b].copy_from_slice(&self.train.weight);
+        }
+        for (axle, c) in self.train.axles.iter().zip(contacts) {
+            let (r_dot, r_ddot) = if dynamic {
+                (c.r_dot, c.r_ddot)
+            } else {
+                (0.0, 0.0)
+            };
+            let suspension = axle.k * c.r + axle.c * r_dot;
+            c.n.axpy(axle.load - suspension - axle.m * r_ddot + c.lateral, ft);
+            for &(d, v) in &axle.b {
+                fv[d] += suspension * v;
+            }
+        }
+    }
+
+    /// The moving part of the effective stiffness, per axle. With a Newmark step, the
+    /// wheel's displacement, velocity and acceleration are linear in the new displacement X:
+    /// y_w = N X, ẏ_w = p_v X (+ known), ÿ_w = p_a X (+ known), with p_v = a1 N + v N′ and
+    /// p_a = a0 N + 2v a1 N′ + v² N″ + a N′. Without a step (statics) only k_p remains.
+    fn couplings(&self, contacts: &[Contact], nm: Option<&Newmark>) -> Vec<Coupling> {
+        self.train
+            .axles
+            .iter()
+            .zip(contacts)
+            .map(|(axle, c)| {
+                let (k, cp, m) = (axle.k, axle.c, axle.m);
+                let Some(nm) = nm else {
+                    return Coupling::symmetric(c.n, axle.b.clone(), k, -k);
+                };
+                let (v, a) = (c.speed, c.accel);
+                let p_v = c.n.combine(nm.a1, &c.dn, v);
+                let p_a =
+                    c.n.combine(nm.a0, &c.dn, 2.0 * v * nm.a1 + a)
+                        .combine(1.0, &c.ddn, v * v);
+                let spring = c.n.combine(k, &p_v, cp); // k_p N + c_p p_v
+                Coupling {
+                    r1: spring.combine(1.0, &p_a, m),
+                    r2: spring.combine(-1.0, &spring, 0.0),
+                    r1_b: -(k + nm.a1 * cp),
+                    r2_b: 0.0,
+                    n: c.n,
+                    b: axle.b.clone(),
+                }
+            })
+            .collect()
+    }
+
+    /// y += (M or C)(at these contacts) · u, for the whole system.
+    fn mul_add(&self, which: Matrix, contacts: &[Contact], u: &[f64], y: &mut [f64]) {
+        let (ut, uv) = u.split_at(self.n_t);
+        let (yt, yv) = y.split_at_mut(self.n_t);
+        let (sparse, dense) = match which {
+            Matrix::Mass => (&self.m_t, &self.train.m),
+            Matrix::Damping => (&self.c_t, &self.train.c),
+        };
+        sparse.mul_add(ut, yt);
+        let b = self.train.block;
+        for j in 0..self.train.n_vehicles {
+            for r in 0..b {
+                let row = &dense[r * b..(r + 1) * b];
+                yv[j * b + r] += (0..b).map(|c| row[c] * uv[j * b + c]).sum::<f64>();
+            }
+        }
+        for (axle, c) in self.train.axles.iter().zip(contacts) {
+            match which {
+                Matrix::Mass if axle.m != 0.0 => c.n.axpy(axle.m * c.n.dot(ut), yt),
+                Matrix::Damping if axle.c != 0.0 => {
+                    // c (N·u_t − b·u_v) on the track, −c N·u_t on the vehicle; c b bᵀ is in C_v.
+                    let nu = c.n.dot(ut);
+                    let bu: f64 = axle.b.iter().map(|&(d, v)| v * uv[d]).sum();
+                    c.n.axpy(axle.c * (nu - bu), yt);
+                    for &(d, v) in &axle.b {
+                        yv[d] -= axle.c * nu * v;
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Matrix {
+    Mass,
+    Damping,
 }
 
 impl System {
     pub fn new(params: Parameters) -> Result<System, BuildError> {
         params.validate()?;
-        let state = State {
-            time: 0.0,
-            front_x: -params.approach_length,
-            speed: params.speed_si(),
-            acceleration: 0.0,
+        let p = &params;
+        let numerical = BuildError::Numerical;
+        let deck = Deck::new(&p.spans, p.l_be, p.continuous, p.e_b * p.i_be, p.m_be, 0);
+        let bridge = deck.length();
+        let reach_back = p.approach_length + p.train_length() + TRACK_MARGIN;
+        let reach_ahead = bridge + p.approach_length + p.train_length() + TRACK_MARGIN;
+        let track = match p.track_model {
+            TrackModel::Ballasted => {
+                Some(Track::new(p, &deck, -reach_back, reach_ahead, deck.n_dofs))
+            }
+            TrackModel::Direct => None,
         };
-        Ok(System { params, state })
+        let n_t = deck.n_dofs + track.as_ref().map_or(0, |t| t.n_dofs);
+        let x_limit = match &track {
+            Some(t) => (t.x_start, t.x_end),
+            None => (-reach_back, reach_ahead),
+        };
+
+        // Deck: mass, stiffness, Rayleigh damping from its own first two modes (eqs 48–50).
+        let mut m_deck = Assembly::new(n_t);
+        let mut k_deck = Assembly::new(n_t);
+        deck.assemble_mass(&mut m_deck);
+        deck.assemble_stiffness(&mut k_deck);
+        let omega = deck.circular_frequencies(8).map_err(numerical)?;
+        let (w1, w2) = (omega[0], *omega.get(1).unwrap_or(&omega[0]));
+        let ray_m = p.xi_b * 2.0 * w1 * w2 / (w1 + w2);
+        let ray_k = p.xi_b * 2.0 / (w1 + w2);
+        let mut m = Assembly::new(n_t);
+        let mut k = Assembly::new(n_t);
+        let mut c = Assembly::new(n_t);
+        m.add_scaled(&m_deck, 1.0);
+        k.add_scaled(&k_deck, 1.0);
+        c.add_scaled(&m_deck, ray_m);
+        c.add_scaled(&k_deck, ray_k);
+        if let Some(track) = &track {
+            track.assemble(p, &mut m, &mut c, &mut k);
+        }
+        let train = Train::new(p);
+        let x_span = (x_limit.0 - 1.0, x_limit.1 + 1.0);
+        let irregularity = Irregularity::new(
+            p.roughness,
+            p.seed,
+            p.lambda_min,
+            p.lambda_max,
+            x_span.0,
+            x_span.1,
+        );
+        let midspans = (0..deck.spans.len().min(MAX_SPANS))
+            .filter_map(|k| deck.midspan(k))
+            .collect();
+        let model = Model {
+            params: params.clone(),
+            deck,
+            track,
+            train,
+            irregularity,
+            n_t,
+            m_t: m.to_csr(),
+            c_t: c.to_csr(),
+            k_t: k.to_csr(),
+            midspans,
+            frequencies_hz: omega
+                .iter()
+                .map(|w| w / (2.0 * std::f64::consts::PI))
+                .collect(),
+            x_limit,
+        };
+
+        // Static equilibrium of the whole system under the train's weight at t = 0.
+        let n = model.n();
+        let front_x = -p.approach_length;
+        let speed = p.speed_si();
+        let contacts = model
+            .contacts(front_x, speed, 0.0, 0.0)
+            .map_err(|e| BuildError::Numerical(e.to_string()))?;
+        let mut x = vec![0.0; n];
+        model.forces(&contacts, false, &mut x);
+        let mut statics = ContactSolver::new(
+            &model.k_t,
+            &model.train.k,
+            model.train.block,
+            model.train.n_vehicles,
+        )
+        .map_err(numerical)?;
+        statics
+            .solve(&model.couplings(&contacts, None), &mut x)
+            .map_err(numerical)?;
+        let mut state = State {
+            time: 0.0,
+            front_x,
+            speed,
+            acceleration: 0.0,
+            envelopes: [0.0; 4],
+            x,
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+        };
+        update_envelopes(&model, &mut state);
+        Ok(System {
+            model,
+            state,
+            solvers: Vec::new(),
+        })
     }
 
     pub fn parameters(&self) -> &Parameters {
-        &self.params
+        &self.model.params
     }
 
     pub fn time(&self) -> f64 {
@@ -121,29 +501,113 @@ impl System {
 
     /// Sets the train's longitudinal acceleration [m/s²] from now on (braking < 0).
     pub fn set_acceleration(&mut self, a: f64) {
-        self.state.acceleration = a;
+        self.state.acceleration = if a.is_finite() { a } else { 0.0 };
     }
 
-    /// Integrates exactly to `t`.
+    /// Number of unknowns of the coupled system.
+    pub fn dof_count(&self) -> usize {
+        self.model.n()
+    }
+
+    /// Integrates exactly to `t`, in equal steps no longer than `dt`.
     pub fn advance_to(&mut self, t: f64) -> Result<(), StepError> {
         if !t.is_finite() {
             return Err(StepError::NotFinite(t));
         }
-        if t < self.state.time {
-            return Err(StepError::Backwards { now: self.state.time, target: t });
+        let now = self.state.time;
+        let remaining = t - now;
+        let tiny = 1e-12 * t.abs().max(1.0);
+        if remaining < -tiny {
+            return Err(StepError::Backwards { now, target: t });
         }
-        let h = t - self.state.time;
-        self.state.front_x += self.state.speed * h;
+        if remaining <= tiny {
+            self.state.time = t.max(now);
+            return Ok(());
+        }
+        let dt = self.model.params.dt;
+        let steps = ((remaining / dt) * (1.0 - 1e-12)).ceil().max(1.0);
+        let h = canonical_step(remaining / steps, dt);
+        let solver = self.solver_for(h)?;
+        for i in 0..steps as u64 {
+            let t_i = now + (i + 1) as f64 * h;
+            step(&self.model, &mut self.state, &mut self.solvers[solver], t_i)?;
+        }
         self.state.time = t;
         Ok(())
     }
 
-    pub fn outputs(&self) -> Outputs {
-        Outputs {
-            front_x: self.state.front_x,
-            speed: self.state.speed,
-            ..Outputs::default()
+    fn solver_for(&mut self, h: f64) -> Result<usize, StepError> {
+        let key = h.to_bits();
+        if let Some(i) = self.solvers.iter().position(|s| s.key == key) {
+            return Ok(i);
         }
+        let p = &self.model.params;
+        let nm = Newmark::new(p.newmark_beta, p.newmark_gamma, h);
+        let mut a_tt = Assembly::new(self.model.n_t);
+        let to_assembly = |csr: &Csr, scale: f64, a: &mut Assembly| {
+            for i in 0..csr.n {
+                for (j, v) in csr.row(i) {
+                    a.add(i, j, scale * v);
+                }
+            }
+        };
+        to_assembly(&self.model.k_t, 1.0, &mut a_tt);
+        to_assembly(&self.model.m_t, nm.a0, &mut a_tt);
+        to_assembly(&self.model.c_t, nm.a1, &mut a_tt);
+        let tr = &self.model.train;
+        let a_vv: Vec<f64> = (0..tr.k.len())
+            .map(|i| tr.k[i] + nm.a0 * tr.m[i] + nm.a1 * tr.c[i])
+            .collect();
+        let solver =
+            ContactSolver::new(&a_tt.to_csr(), &a_vv, tr.block, tr.n_vehicles).map_err(|why| {
+                StepError::Numerical {
+                    t: self.state.time,
+                    why,
+                }
+            })?;
+        // Two step lengths are enough: the regular one and a final partial one.
+        if self.solvers.len() >= 2 {
+            self.solvers.remove(0);
+        }
+        self.solvers.push(StepSolver {
+            key,
+            newmark: nm,
+            solver,
+        });
+        Ok(self.solvers.len() - 1)
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let model = &self.model;
+        let s = &self.state;
+        let mut out = Outputs {
+            front_x: s.front_x,
+            speed: s.speed,
+            deck_w_max: s.envelopes[0],
+            deck_a_max: s.envelopes[1],
+            rail_w_max: s.envelopes[2],
+            car_a_max: s.envelopes[3],
+            ..Outputs::default()
+        };
+        for (k, mid) in model.midspans.iter().enumerate() {
+            out.deck_w[k] = mid.dot(&s.x);
+            out.deck_a[k] = mid.dot(&s.a);
+        }
+        out.car_a = car_acceleration(model, s);
+        // The first vehicle's axles; positions are valid for any state the model produced.
+        let axles = model.train.axles.iter().filter(|a| a.vehicle == 0).take(4);
+        for (h, axle) in axles.enumerate() {
+            let Ok(c) = model.contact(s.front_x - axle.behind, s.speed, s.acceleration, s.time)
+            else {
+                continue;
+            };
+            if h == 0 {
+                out.rail_w_front = c.n.dot(&s.x);
+                out.rail_a_front = c.n.dot(&s.a);
+            }
+            out.contact_force[h] = contact_force(model, s, axle, &c);
+        }
+        out
     }
 
     pub fn state(&self) -> State {
@@ -151,12 +615,156 @@ impl System {
     }
 
     pub fn restore(&mut self, state: &State) -> Result<(), StateError> {
+        let n = self.model.n();
+        if state.x.len() != n || state.v.len() != n || state.a.len() != n {
+            return Err(StateError::WrongSize {
+                expected: state.x.len(),
+                found: n,
+            });
+        }
         self.state = state.clone();
         Ok(())
     }
 
     /// The deck's first natural frequencies [Hz], lowest first.
     pub fn deck_frequencies(&self) -> &[f64] {
-        &[]
+        &self.model.frequencies_hz
     }
+
+    /// Stored values of the track factor and sparse solves spent on contact columns so far
+    /// (for the benchmark's floor).
+    pub fn solver_stats(&self) -> (usize, u64) {
+        self.solvers.last().map_or((0, 0), |s| {
+            (
+                s.solver.factor_len(),
+                self.solvers.iter().map(|s| s.solver.column_solves).sum(),
+            )
+        })
+    }
+
+    /// The floor of a step: one sparse solve with the track factor plus the M and C products
+    /// (for the benchmark). Does not change the state.
+    pub fn floor_step(&mut self) -> Result<f64, StepError> {
+        let dt = self.model.params.dt;
+        let i = self.solver_for(dt)?;
+        let n = self.model.n();
+        let mut y = vec![0.0; n];
+        let contacts =
+            self.model
+                .contacts(self.state.front_x, self.state.speed, 0.0, self.state.time)?;
+        self.model
+            .mul_add(Matrix::Mass, &contacts, &self.state.x, &mut y);
+        self.model
+            .mul_add(Matrix::Damping, &contacts, &self.state.v, &mut y);
+        let n_t = self.model.n_t;
+        self.solvers[i].solver.solve_track(&mut y[..n_t]);
+        Ok(y[0])
+    }
+}
+
+/// h snapped to a grid of dt/2³² so that the same communication step always gets the same
+/// factor, whatever rounding produced it (bit-identical reruns and restores).
+fn canonical_step(h: f64, dt: f64) -> f64 {
+    if h >= dt * (1.0 - 1e-9) {
+        return dt;
+    }
+    let grid = dt / 4_294_967_296.0;
+    ((h / grid).round() * grid).max(grid)
+}
+
+/// One Newmark step to time `t`.
+fn step(model: &Model, s: &mut State, solver: &mut StepSolver, t: f64) -> Result<(), StepError> {
+    let nm = solver.newmark;
+    let h = nm.h;
+    // Train kinematics: constant acceleration over the step; the train stops, never reverses.
+    let accel = s.acceleration;
+    let v_end = s.speed + accel * h;
+    if v_end >= 0.0 {
+        s.front_x += s.speed * h + 0.5 * accel * h * h;
+        s.speed = v_end;
+    } else {
+        s.front_x += s.speed * s.speed / (2.0 * -accel);
+        s.speed = 0.0;
+    }
+    let accel_now = if s.speed > 0.0 { accel } else { 0.0 };
+    let contacts = model.contacts(s.front_x, s.speed, accel_now, t)?;
+    let n = model.n();
+    let mut ym = vec![0.0; n];
+    let mut yc = vec![0.0; n];
+    nm.predictors(&s.x, &s.v, &s.a, &mut ym, &mut yc);
+    let mut rhs = vec![0.0; n];
+    model.forces(&contacts, true, &mut rhs);
+    model.mul_add(Matrix::Mass, &contacts, &ym, &mut rhs);
+    model.mul_add(Matrix::Damping, &contacts, &yc, &mut rhs);
+    // The known part of the wheelset's convective acceleration, 2v N′ẋ (ẋ = a1 X − yc).
+    for (axle, c) in model.train.axles.iter().zip(&contacts) {
+        if axle.m != 0.0 {
+            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(&yc), &mut rhs);
+        }
+    }
+    let couplings = model.couplings(&contacts, Some(&nm));
+    solver
+        .solver
+        .solve(&couplings, &mut rhs)
+        .map_err(|why| StepError::Numerical { t, why })?;
+    if rhs.iter().any(|v| !v.is_finite()) {
+        return Err(StepError::Numerical {
+            t,
+            why: "the solution is not finite".into(),
+        });
+    }
+    nm.correct(&rhs, &mut s.x, &mut s.v, &mut s.a);
+    s.time = t;
+    update_envelopes(model, s);
+    Ok(())
+}
+
+fn car_acceleration(model: &Model, s: &State) -> f64 {
+    model.train.body.map_or(0.0, |b| s.a[model.n_t + b])
+}
+
+/// Wheel–rail force of one axle: weight of the wheelset + suspension force − wheelset inertia
+/// (+ the lateral terms when on), recovered from the solution.
+fn contact_force(model: &Model, s: &State, axle: &super::vehicle::Axle, c: &Contact) -> f64 {
+    let n_t = model.n_t;
+    let (v, a) = (c.speed, c.accel);
+    let y_w = c.n.dot(&s.x) + c.r;
+    let v_w = c.n.dot(&s.v) + v * c.dn.dot(&s.x) + c.r_dot;
+    let a_w = c.n.dot(&s.a)
+        + 2.0 * v * c.dn.dot(&s.v)
+        + v * v * c.ddn.dot(&s.x)
+        + a * c.dn.dot(&s.x)
+        + c.r_ddot;
+    let by: f64 = axle.b.iter().map(|&(d, v)| v * s.x[n_t + d]).sum();
+    let bv: f64 = axle.b.iter().map(|&(d, v)| v * s.v[n_t + d]).sum();
+    let suspension = if axle.b.is_empty() {
+        0.0
+    } else {
+        axle.k * (by - y_w) + axle.c * (bv - v_w)
+    };
+    axle.load + suspension - axle.m * a_w + c.lateral
+}
+
+fn update_envelopes(model: &Model, s: &mut State) {
+    let car_a = car_acceleration(model, s);
+    let e = &mut s.envelopes;
+    for &d in &model.deck.y_dofs {
+        e[0] = e[0].max(s.x[d].abs());
+        e[1] = e[1].max(s.a[d].abs());
+    }
+    match &model.track {
+        Some(track) => {
+            for &d in &track.rail_y_dofs {
+                e[2] = e[2].max(s.x[d].abs());
+            }
+        }
+        None => {
+            if let Some(axle) = model.train.axles.first()
+                && let Some(n) = model.carrier_shape(s.front_x - axle.behind)
+            {
+                e[2] = e[2].max(n.dot(&s.x).abs());
+            }
+        }
+    }
+    e[3] = e[3].max(car_a.abs());
 }

@@ -1,0 +1,355 @@
+//! The moving wheel–track coupling solved without refactorizing: each time step solves
+//!
+//!   (S₀ + Σ_h L_h R_hᵀ) x = r
+//!
+//! where S₀ = blockdiag(A_tt, A_vv) is constant (track and deck; vehicles with their
+//! suspensions to the wheels) and factored once, and each axle h adds a rank-2 term: the left
+//! vectors are [N_h; 0] (the track's shape functions at the moving contact point, eqs 25, 36,
+//! 52–54) and [0; b_h] (the suspension point on the vehicle); the right vectors carry the same
+//! DOFs with other coefficients (the wheel's convective kinematics make them differ from the
+//! left ones). The Sherman–Morrison–Woodbury identity turns this into one sparse solve with
+//! A_tt, a small dense system of size 2·axles, and a few columns of A_tt⁻¹ at the track DOFs
+//! under the wheels, cached: a wheel needs two new columns each time it enters a new element.
+
+use super::deck::ShapeVec;
+use super::sparse::{Cholesky, Csr};
+use std::collections::HashMap;
+
+/// One axle's coupling at the current step: L = [[N; 0], [0; b]],
+/// R = [[r1; r1_b·b], [r2; r2_b·b]].
+#[derive(Clone, Debug, Default)]
+pub struct Coupling {
+    /// Track shape vector at the contact (empty off the modelled track, e.g. rigid ground).
+    pub n: ShapeVec,
+    /// Suspension point on the vehicle (vehicle DOF indices, coefficient).
+    pub b: Vec<(usize, f64)>,
+    /// Track parts of the two right vectors (on the DOFs of `n`).
+    pub r1: ShapeVec,
+    pub r2: ShapeVec,
+    /// Multipliers of b in the vehicle parts of the two right vectors.
+    pub r1_b: f64,
+    pub r2_b: f64,
+}
+
+impl Coupling {
+    /// The symmetric case L D Lᵀ with D = [[d11, d12], [d12, 0]].
+    pub fn symmetric(n: ShapeVec, b: Vec<(usize, f64)>, d11: f64, d12: f64) -> Coupling {
+        Coupling {
+            r1: n.combine(d11, &n, 0.0),
+            r2: n.combine(d12, &n, 0.0),
+            r1_b: d12,
+            r2_b: 0.0,
+            n,
+            b,
+        }
+    }
+
+    fn is_zero(&self) -> bool {
+        self.r1_b == 0.0
+            && self.r2_b == 0.0
+            && self.r1.val.iter().chain(&self.r2.val).all(|v| *v == 0.0)
+    }
+}
+
+pub struct ContactSolver {
+    a_tt: Cholesky,
+    n_t: usize,
+    /// A_vv⁻¹ of one vehicle (dense, row-major), identical for every vehicle.
+    a_vv_inv: Vec<f64>,
+    block: usize,
+    n_vehicles: usize,
+    columns: HashMap<usize, (Vec<f64>, u64)>,
+    tick: u64,
+    capacity: usize,
+    /// Sparse solves done for columns so far (for the benchmark's accounting).
+    pub column_solves: u64,
+}
+
+impl ContactSolver {
+    /// `a_tt`: the track/deck block; `a_vv`: one vehicle's block (dense `block × block`).
+    pub fn new(
+        a_tt: &Csr,
+        a_vv: &[f64],
+        block: usize,
+        n_vehicles: usize,
+    ) -> Result<ContactSolver, String> {
+        let a_tt_factor = Cholesky::new(a_tt)?;
+        let a_vv_inv = invert(a_vv, block).ok_or("vehicle block is singular")?;
+        let n_t = a_tt.n;
+        // Keep at most ~64 MB of cached columns (at least enough for a few cars).
+        let capacity = (64_000_000 / (8 * n_t.max(1))).max(64);
+        Ok(ContactSolver {
+            a_tt: a_tt_factor,
+            n_t,
+            a_vv_inv,
+            block,
+            n_vehicles,
+            columns: HashMap::new(),
+            tick: 0,
+            capacity,
+            column_solves: 0,
+        })
+    }
+
+    pub fn factor_len(&self) -> usize {
+        self.a_tt.factor_len()
+    }
+
+    /// Plain sparse solve with A_tt (the benchmark's floor).
+    pub fn solve_track(&mut self, b: &mut [f64]) {
+        self.a_tt.solve_in_place(b);
+    }
+
+    fn ensure_column(&mut self, dof: usize) {
+        let tick = self.tick;
+        if let Some(entry) = self.columns.get_mut(&dof) {
+            entry.1 = tick;
+            return;
+        }
+        if self.columns.len() >= self.capacity {
+            // Drop the least recently used half; values never depend on what is cached.
+            let mut ticks: Vec<u64> = self.columns.values().map(|e| e.1).collect();
+            ticks.sort_unstable();
+            let cut = ticks[ticks.len() / 2];
+            self.columns.retain(|_, e| e.1 > cut);
+        }
+        let mut col = vec![0.0; self.n_t];
+        col[dof] = 1.0;
+        self.a_tt.solve_in_place(&mut col);
+        self.column_solves += 1;
+        self.columns.insert(dof, (col, tick));
+    }
+
+    /// Solves (S₀ + Σ W D Wᵀ) x = r in place; `r` holds track DOFs first, then vehicle DOFs.
+    pub fn solve(&mut self, couplings: &[Coupling], r: &mut [f64]) -> Result<(), String> {
+        self.tick += 1;
+        let (rt, rv) = r.split_at_mut(self.n_t);
+        self.a_tt.solve_in_place(rt);
+        self.apply_a_vv_inv(rv);
+        let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
+        if active.is_empty() {
+            return Ok(());
+        }
+        for c in &active {
+            for (dof, _) in c.n.entries() {
+                self.ensure_column(dof);
+            }
+        }
+        let h = active.len();
+        let dim = 2 * h;
+        let col = |dof: usize| &self.columns[&dof].0;
+        // Capacitance I + Rᵀ S₀⁻¹ L; S₀ is block diagonal, so a column [N_k; 0] meets only the
+        // track parts of R and [0; b_k] only the vehicle parts.
+        let mut lhs = vec![0.0; dim * dim];
+        for (k, ck) in active.iter().enumerate() {
+            // A_tt⁻¹ N_k restricted to the DOFs each row needs, via the cached columns.
+            for (i, ci) in active.iter().enumerate() {
+                let (mut t1, mut t2) = (0.0, 0.0);
+                for (dk, vk) in ck.n.entries() {
+                    let column = col(dk);
+                    t1 += vk * ci.r1.dot(column);
+                    t2 += vk * ci.r2.dot(column);
+                }
+                let bb = self.b_a_vv_inv_b(&ci.b, &ck.b);
+                lhs[(2 * i) * dim + 2 * k] = t1;
+                lhs[(2 * i + 1) * dim + 2 * k] = t2;
+                lhs[(2 * i) * dim + 2 * k + 1] = ci.r1_b * bb;
+                lhs[(2 * i + 1) * dim + 2 * k + 1] = ci.r2_b * bb;
+            }
+        }
+        for i in 0..dim {
+            lhs[i * dim + i] += 1.0;
+        }
+        // Rᵀ y
+        let mut rhs = vec![0.0; dim];
+        for (i, c) in active.iter().enumerate() {
+            let by: f64 = c.b.iter().map(|&(d, v)| v * rv[d]).sum();
+            rhs[2 * i] = c.r1.dot(rt) + c.r1_b * by;
+            rhs[2 * i + 1] = c.r2.dot(rt) + c.r2_b * by;
+        }
+        let z = solve_dense(&mut lhs, &mut rhs, dim).ok_or("singular contact system")?;
+        // x = y − S₀⁻¹ W z
+        let mut wv = vec![0.0; rv.len()];
+        for (i, c) in active.iter().enumerate() {
+            let zt = z[2 * i];
+            if zt != 0.0 {
+                for (dof, v) in c.n.entries() {
+                    let column = &self.columns[&dof].0;
+                    let s = zt * v;
+                    for (x, g) in rt.iter_mut().zip(column) {
+                        *x -= s * g;
+                    }
+                }
+            }
+            for &(d, v) in &c.b {
+                wv[d] += z[2 * i + 1] * v;
+            }
+        }
+        self.apply_a_vv_inv(&mut wv);
+        for (x, w) in rv.iter_mut().zip(&wv) {
+            *x -= w;
+        }
+        Ok(())
+    }
+
+    fn apply_a_vv_inv(&self, v: &mut [f64]) {
+        let b = self.block;
+        let mut tmp = vec![0.0; b];
+        for j in 0..self.n_vehicles {
+            let blk = &mut v[j * b..(j + 1) * b];
+            for (r, t) in tmp.iter_mut().enumerate() {
+                *t = (0..b).map(|c| self.a_vv_inv[r * b + c] * blk[c]).sum();
+            }
+            blk.copy_from_slice(&tmp);
+        }
+    }
+
+    fn b_a_vv_inv_b(&self, bi: &[(usize, f64)], bj: &[(usize, f64)]) -> f64 {
+        let b = self.block;
+        let mut s = 0.0;
+        for &(di, vi) in bi {
+            for &(dj, vj) in bj {
+                if di / b == dj / b {
+                    s += vi * vj * self.a_vv_inv[(di % b) * b + dj % b];
+                }
+            }
+        }
+        s
+    }
+}
+
+/// Inverse of a small dense matrix (row-major), None if singular.
+fn invert(a: &[f64], n: usize) -> Option<Vec<f64>> {
+    let mut inv = vec![0.0; n * n];
+    for j in 0..n {
+        let mut m = a.to_vec();
+        let mut e = vec![0.0; n];
+        e[j] = 1.0;
+        let x = solve_dense(&mut m, &mut e, n)?;
+        for i in 0..n {
+            inv[i * n + j] = x[i];
+        }
+    }
+    Some(inv)
+}
+
+/// Gaussian elimination with partial pivoting on a small dense system; returns x.
+fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))?;
+        if a[p * n + k] == 0.0 || !a[p * n + k].is_finite() {
+            return None;
+        }
+        if p != k {
+            for c in 0..n {
+                a.swap(k * n + c, p * n + c);
+            }
+            b.swap(k, p);
+        }
+        for i in k + 1..n {
+            let f = a[i * n + k] / a[k * n + k];
+            if f != 0.0 {
+                for c in k..n {
+                    a[i * n + c] -= f * a[k * n + c];
+                }
+                b[i] -= f * b[k];
+            }
+        }
+    }
+    let mut x = vec![0.0; n];
+    for i in (0..n).rev() {
+        let s: f64 = (i + 1..n).map(|c| a[i * n + c] * x[c]).sum();
+        x[i] = (b[i] - s) / a[i * n + i];
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::sparse::Assembly;
+
+    /// The low-rank solve equals a direct solve of the full matrix (assembled here densely).
+    #[test]
+    fn woodbury_solve_equals_direct_solve() {
+        let n_t = 12;
+        let mut a = Assembly::new(n_t);
+        for i in 0..n_t {
+            a.add(i, i, 4.0 + i as f64 * 0.1);
+            if i + 1 < n_t {
+                a.add(i, i + 1, -1.0);
+                a.add(i + 1, i, -1.0);
+            }
+        }
+        let a_vv = [3.0, 0.5, 0.5, 2.0];
+        // Non-symmetric couplings: right vectors differ from the left ones.
+        let n1 = ShapeVec::new(
+            &[Some(2), Some(3), Some(4), Some(5)],
+            [0.3, 0.1, 0.7, -0.05],
+        );
+        let n2 = ShapeVec::new(&[Some(7), None, Some(9), Some(10)], [0.6, 0.0, 0.4, 0.02]);
+        let twist = |s: &ShapeVec, f: f64| {
+            let mut t = *s;
+            for (k, v) in t.val.iter_mut().enumerate() {
+                *v = f * (*v + 0.1 * k as f64);
+            }
+            t
+        };
+        let couplings = vec![
+            Coupling {
+                r1: twist(&n1, 5.0),
+                r2: twist(&n1, -2.0),
+                r1_b: -2.0,
+                r2_b: 0.0,
+                n: n1,
+                b: vec![(0, 1.0), (1, 0.5)],
+            },
+            Coupling::symmetric(n2, vec![(1, 1.0)], 1.5, -1.0),
+        ];
+        let n = n_t + 2;
+        let mut full = vec![0.0; n * n];
+        let csr = a.to_csr();
+        for i in 0..n_t {
+            for (j, v) in csr.row(i) {
+                full[i * n + j] = v;
+            }
+        }
+        for i in 0..2 {
+            for j in 0..2 {
+                full[(n_t + i) * n + n_t + j] = a_vv[i * 2 + j];
+            }
+        }
+        for c in &couplings {
+            let dense = |t: &ShapeVec, bm: f64| {
+                let mut u = vec![0.0; n];
+                t.axpy(1.0, &mut u);
+                for &(d, v) in &c.b {
+                    u[n_t + d] += bm * v;
+                }
+                u
+            };
+            let left = [dense(&c.n, 0.0), dense(&ShapeVec::default(), 1.0)];
+            let right = [dense(&c.r1, c.r1_b), dense(&c.r2, c.r2_b)];
+            for i in 0..n {
+                for j in 0..n {
+                    for p in 0..2 {
+                        full[i * n + j] += left[p][i] * right[p][j];
+                    }
+                }
+            }
+        }
+        let r: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        let expected = solve_dense(&mut full.clone(), &mut r.clone(), n).unwrap();
+        let mut solver = ContactSolver::new(&csr, &a_vv, 2, 1).unwrap();
+        let mut x = r.clone();
+        solver.solve(&couplings, &mut x).unwrap();
+        for i in 0..n {
+            assert!(
+                (x[i] - expected[i]).abs() < 1e-12,
+                "{i}: {} vs {}",
+                x[i],
+                expected[i]
+            );
+        }
+    }
+}

@@ -1,0 +1,387 @@
+//! The bridge deck: Euler–Bernoulli elements over the spans, pinned at every support, one
+//! girder continuous over the piers or a chain of simply supported spans. Owns the deck's
+//! mesh and DOF numbering, its mass (eq. 30) and stiffness (eq. 46), and its own eigenproblem
+//! (the ω1, ω2 of the Rayleigh damping, eqs 48–50).
+
+use super::beam;
+use super::sparse::{Assembly, Cholesky};
+use faer::{Mat, Side};
+
+/// A sparse row vector of at most four entries: the shape functions of one element evaluated at
+/// a point, on the global DOFs of that element (constrained DOFs left out).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ShapeVec {
+    pub dof: [usize; 4],
+    pub val: [f64; 4],
+    pub len: usize,
+}
+
+impl ShapeVec {
+    pub fn new(dofs: &[Option<usize>; 4], n: [f64; 4]) -> Self {
+        let mut s = ShapeVec::default();
+        for (d, v) in dofs.iter().zip(n) {
+            if let Some(d) = d {
+                s.dof[s.len] = *d;
+                s.val[s.len] = v;
+                s.len += 1;
+            }
+        }
+        s
+    }
+
+    pub fn entries(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.dof[..self.len]
+            .iter()
+            .copied()
+            .zip(self.val[..self.len].iter().copied())
+    }
+
+    /// N·x.
+    pub fn dot(&self, x: &[f64]) -> f64 {
+        self.entries().map(|(d, v)| v * x[d]).sum()
+    }
+
+    /// y += a·Nᵀ.
+    pub fn axpy(&self, a: f64, y: &mut [f64]) {
+        for (d, v) in self.entries() {
+            y[d] += a * v;
+        }
+    }
+
+    /// a·self + b·other, for vectors on the same DOFs.
+    pub fn combine(&self, a: f64, other: &ShapeVec, b: f64) -> ShapeVec {
+        debug_assert_eq!(self.dof[..self.len], other.dof[..other.len]);
+        let mut out = *self;
+        for i in 0..self.len {
+            out.val[i] = a * self.val[i] + b * other.val[i];
+        }
+        out
+    }
+
+    pub fn as_pairs(&self) -> Vec<(usize, f64)> {
+        self.entries().collect()
+    }
+}
+
+/// One beam element: left end, length, global DOFs [y_i, θ_i, y_j, θ_j] (None = constrained).
+#[derive(Clone, Debug)]
+pub struct Element {
+    pub x0: f64,
+    pub l: f64,
+    pub dofs: [Option<usize>; 4],
+}
+
+/// A chain of beam elements along x, with a lookup of the element under a point.
+#[derive(Clone, Debug, Default)]
+pub struct BeamMesh {
+    pub elements: Vec<Element>,
+}
+
+impl BeamMesh {
+    /// Shape vector at `x`, or None outside the mesh.
+    pub fn shape_at(&self, x: f64) -> Option<ShapeVec> {
+        let (e, xi) = self.locate(x)?;
+        Some(ShapeVec::new(&e.dofs, beam::shape(xi, e.l)))
+    }
+
+    /// Shape vector and its first and second x-derivatives at `x` (same DOFs), or None.
+    pub fn kinematics_at(&self, x: f64) -> Option<[ShapeVec; 3]> {
+        let (e, xi) = self.locate(x)?;
+        Some([
+            ShapeVec::new(&e.dofs, beam::shape(xi, e.l)),
+            ShapeVec::new(&e.dofs, beam::shape_dx(xi, e.l)),
+            ShapeVec::new(&e.dofs, beam::shape_dxx(xi, e.l)),
+        ])
+    }
+
+    /// Element containing `x` and the local coordinate ξ ∈ [0, 1].
+    pub fn locate(&self, x: f64) -> Option<(&Element, f64)> {
+        let first = self.elements.first()?;
+        let last = self.elements.last()?;
+        let end = last.x0 + last.l;
+        let tol = 1e-9 * (1.0 + end.abs());
+        if !(x >= first.x0 - tol && x <= end + tol) {
+            return None;
+        }
+        let k = self
+            .elements
+            .partition_point(|e| e.x0 <= x)
+            .saturating_sub(1);
+        let e = &self.elements[k];
+        Some((e, ((x - e.x0) / e.l).clamp(0.0, 1.0)))
+    }
+
+    /// Adds each element's matrix `block(element)` to `a`.
+    pub fn assemble(&self, a: &mut Assembly, block: impl Fn(&Element) -> [[f64; 4]; 4]) {
+        for e in &self.elements {
+            a.add_block(&e.dofs, &block(e), 1.0);
+        }
+    }
+}
+
+/// The deck of the bridge.
+#[derive(Clone, Debug)]
+pub struct Deck {
+    pub mesh: BeamMesh,
+    /// Span ends [start, end] along x.
+    pub spans: Vec<(f64, f64)>,
+    /// Free vertical DOFs (for the envelopes).
+    pub y_dofs: Vec<usize>,
+    /// Global DOF range of the deck.
+    pub first_dof: usize,
+    pub n_dofs: usize,
+    pub ei: f64,
+    pub m: f64,
+}
+
+impl Deck {
+    /// Meshes `spans` [m] with elements close to `l_be` long (each span gets
+    /// round(L/l_be) ≥ 1 equal elements) and numbers its DOFs from `first_dof`.
+    pub fn new(
+        spans: &[f64],
+        l_be: f64,
+        continuous: bool,
+        ei: f64,
+        m: f64,
+        first_dof: usize,
+    ) -> Deck {
+        let mut next = first_dof;
+        let mut take = || {
+            next += 1;
+            next - 1
+        };
+        let mut elements = Vec::new();
+        let mut span_ends = Vec::new();
+        let mut y_dofs = Vec::new();
+        let mut x = 0.0;
+        // Rotation DOF at the left end of the current element (shared over a continuous pier).
+        let mut theta_left: Option<usize> = None;
+        for &length in spans {
+            let n = ((length / l_be).round() as usize).max(1);
+            let l = length / n as f64;
+            if !continuous || theta_left.is_none() {
+                theta_left = Some(take());
+            }
+            let mut left_y = None; // the support is pinned
+            for k in 0..n {
+                let last = k + 1 == n;
+                let right_y = if last { None } else { Some(take()) };
+                if let Some(d) = right_y {
+                    y_dofs.push(d);
+                }
+                let right_theta = Some(take());
+                elements.push(Element {
+                    x0: x + k as f64 * l,
+                    l,
+                    dofs: [left_y, theta_left, right_y, right_theta],
+                });
+                left_y = right_y;
+                theta_left = right_theta;
+            }
+            span_ends.push((x, x + length));
+            x += length;
+        }
+        Deck {
+            mesh: BeamMesh { elements },
+            spans: span_ends,
+            y_dofs,
+            first_dof,
+            n_dofs: next - first_dof,
+            ei,
+            m,
+        }
+    }
+
+    pub fn length(&self) -> f64 {
+        self.spans.last().map_or(0.0, |s| s.1)
+    }
+
+    /// Consistent mass M_bb1 (eq. 30) into `a`.
+    pub fn assemble_mass(&self, a: &mut Assembly) {
+        self.mesh.assemble(a, |e| beam::mass(self.m, e.l));
+    }
+
+    /// Bending stiffness K_bb1 (eq. 46) into `a`.
+    pub fn assemble_stiffness(&self, a: &mut Assembly) {
+        self.mesh.assemble(a, |e| beam::stiffness(self.ei, e.l));
+    }
+
+    /// Shape vector at the middle of span `k`.
+    pub fn midspan(&self, k: usize) -> Option<ShapeVec> {
+        let (a, b) = *self.spans.get(k)?;
+        let xm = 0.5 * (a + b);
+        // At a midspan node both neighbours agree; take the element that starts there or before.
+        self.mesh.shape_at(xm)
+    }
+
+    /// The `count` lowest natural circular frequencies [rad/s] of the deck alone.
+    pub fn circular_frequencies(&self, count: usize) -> Result<Vec<f64>, String> {
+        let shift = |i: usize| i - self.first_dof;
+        let n = self.n_dofs;
+        let mut ma = Assembly::new(n);
+        let mut ka = Assembly::new(n);
+        let local = |e: &Element| e.dofs.map(|d| d.map(shift));
+        for e in &self.mesh.elements {
+            ma.add_block(&local(e), &beam::mass(self.m, e.l), 1.0);
+            ka.add_block(&local(e), &beam::stiffness(self.ei, e.l), 1.0);
+        }
+        let values = lowest_eigenvalues(&ka, &ma, count.min(n))?;
+        Ok(values.into_iter().map(|l| l.max(0.0).sqrt()).collect())
+    }
+}
+
+/// The `p` lowest eigenvalues λ of K φ = λ M φ (K, M symmetric positive definite) by subspace
+/// iteration (Bathe) with a Rayleigh–Ritz step: a dense solve of a small projected problem per
+/// iteration, one sparse factor of K in all. Dense when the problem is small.
+pub fn lowest_eigenvalues(k: &Assembly, m: &Assembly, p: usize) -> Result<Vec<f64>, String> {
+    let kc = k.to_csr();
+    let mc = m.to_csr();
+    let n = kc.n;
+    let dense = |a: &super::sparse::Csr| {
+        let mut d = Mat::<f64>::zeros(n, n);
+        for i in 0..n {
+            for (j, v) in a.row(i) {
+                d[(i, j)] = v;
+            }
+        }
+        d
+    };
+    if n <= 200 {
+        let (vals, _) = generalized_eigen(&dense(&kc), &dense(&mc))?;
+        return Ok(vals[..p].to_vec());
+    }
+    let q = (2 * p).max(p + 8).min(n);
+    let mut chol = Cholesky::new(&kc)?;
+    // Start vectors: diag(M), then unit vectors at the DOFs of largest m_ii/k_ii, spread out.
+    let mut x = Mat::<f64>::zeros(n, q);
+    for i in 0..n {
+        x[(i, 0)] = mc.get(i, i);
+        for j in 1..q {
+            // smooth, linearly independent start: sines along the DOF index
+            x[(i, j)] =
+                ((i as f64 + 1.0) * j as f64 * std::f64::consts::PI / (n as f64 + 1.0)).sin();
+        }
+    }
+    let mut prev = vec![f64::INFINITY; p];
+    for _ in 0..500 {
+        // y = M x, then x̄ = K⁻¹ y
+        let mut xbar = Mat::<f64>::zeros(n, q);
+        for j in 0..q {
+            let col: Vec<f64> = (0..n).map(|i| x[(i, j)]).collect();
+            let mut y = vec![0.0; n];
+            mc.mul_add(&col, &mut y);
+            chol.solve_in_place(&mut y);
+            for i in 0..n {
+                xbar[(i, j)] = y[i];
+            }
+        }
+        // Projected matrices
+        let mut kx = Mat::<f64>::zeros(n, q);
+        let mut mx = Mat::<f64>::zeros(n, q);
+        for j in 0..q {
+            let col: Vec<f64> = (0..n).map(|i| xbar[(i, j)]).collect();
+            let mut a = vec![0.0; n];
+            let mut b = vec![0.0; n];
+            kc.mul_add(&col, &mut a);
+            mc.mul_add(&col, &mut b);
+            for i in 0..n {
+                kx[(i, j)] = a[i];
+                mx[(i, j)] = b[i];
+            }
+        }
+        let kq = xbar.transpose() * &kx;
+        let mq = xbar.transpose() * &mx;
+        let kq = symmetrize(kq);
+        let mq = symmetrize(mq);
+        let (vals, vecs) = generalized_eigen(&kq, &mq)?;
+        x = &xbar * &vecs;
+        let converged = (0..p).all(|i| ((vals[i] - prev[i]) / vals[i]).abs() < 1e-11);
+        prev.copy_from_slice(&vals[..p]);
+        if converged {
+            return Ok(prev);
+        }
+    }
+    Err("deck eigenvalues did not converge".into())
+}
+
+fn symmetrize(a: Mat<f64>) -> Mat<f64> {
+    let n = a.nrows();
+    Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]))
+}
+
+/// Dense K φ = λ M φ: eigenvalues ascending and M-orthonormal eigenvectors (columns).
+fn generalized_eigen(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>), String> {
+    let n = k.nrows();
+    let llt = m
+        .llt(Side::Lower)
+        .map_err(|e| format!("mass matrix not positive definite: {e:?}"))?;
+    let l = llt.L();
+    // A = L⁻¹ K L⁻ᵀ
+    let mut x = k.clone();
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, x.as_mut(), faer::Par::Seq);
+    let mut a = x.transpose().to_owned();
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, a.as_mut(), faer::Par::Seq);
+    let a = symmetrize(a);
+    let eig = a
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| format!("eigen solver: {e:?}"))?;
+    let vals: Vec<f64> = (0..n).map(|i| eig.S()[i]).collect();
+    // φ = L⁻ᵀ z
+    let mut phi = eig.U().to_owned();
+    faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+        l.transpose(),
+        phi.as_mut(),
+        faer::Par::Seq,
+    );
+    Ok((vals, phi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn simply_supported_span_frequencies_match_closed_form() {
+        // f_n = (n²π / 2L²) √(EI/m); closed form for a pinned–pinned Euler–Bernoulli beam.
+        let (l, ei, m) = (30.0, 2.0e10, 1.0e4);
+        for n_el in [20, 150] {
+            let deck = Deck::new(&[l], l / n_el as f64, true, ei, m, 0);
+            let w = deck.circular_frequencies(3).unwrap();
+            for (i, wi) in w.iter().enumerate() {
+                let nn = (i + 1) as f64;
+                let exact = nn * nn * PI * PI / (l * l) * (ei / m).sqrt();
+                assert!(
+                    (wi / exact - 1.0).abs() < 1e-4,
+                    "mode {} of {n_el}: {wi} vs {exact}",
+                    i + 1
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn chain_of_simple_spans_repeats_the_span_frequency() {
+        let (l, ei, m) = (20.0, 1.0e10, 5.0e3);
+        let deck = Deck::new(&[l, l, l], 1.0, false, ei, m, 0);
+        let w = deck.circular_frequencies(3).unwrap();
+        let exact = PI * PI / (l * l) * (ei / m).sqrt();
+        for wi in w {
+            assert!((wi / exact - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn dofs_and_lookup() {
+        let deck = Deck::new(&[10.0, 10.0], 2.5, true, 1.0, 1.0, 7);
+        // 8 elements, 9 nodes, 3 pinned: 6 free y + 9 θ
+        assert_eq!(deck.n_dofs, 15);
+        assert_eq!(deck.y_dofs.len(), 6);
+        let mid = deck.midspan(0).unwrap();
+        assert_eq!(mid.val, [1.0, 0.0, 0.0, 0.0]); // midspan lies on a node: ξ = 0 of the next element
+        assert!(deck.mesh.shape_at(-0.1).is_none());
+        assert!(deck.mesh.shape_at(20.1).is_none());
+        let chain = Deck::new(&[10.0, 10.0], 2.5, false, 1.0, 1.0, 0);
+        assert_eq!(chain.n_dofs, 16); // the pier has two rotations
+    }
+}
