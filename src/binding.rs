@@ -277,15 +277,18 @@ pub unsafe extern "C" fn railbridge_fmi2_log(
 pub enum BindingError {
     #[error("no binary for this platform: {0} does not exist")]
     NoBinary(PathBuf),
-    #[error("cannot load {path}: {source}")]
+    #[error("cannot load {library}: {source}")]
     Load {
-        path: PathBuf,
+        library: String,
         source: libloading::Error,
     },
     #[error(
-        "{path} does not export {symbol} (an FMI 2.0 Co-Simulation FMU must export all 34 functions)"
+        "{library} does not export {symbol} (an FMI 2.0 Co-Simulation FMU must export all 34 functions)"
     )]
-    MissingSymbol { path: PathBuf, symbol: &'static str },
+    MissingSymbol {
+        library: String,
+        symbol: &'static str,
+    },
 }
 
 macro_rules! fmi2_functions {
@@ -299,7 +302,11 @@ macro_rules! fmi2_functions {
         }
 
         impl Fmi2Library {
-            fn resolve(path: &Path, library: libloading::Library) -> Result<Self, BindingError> {
+            fn resolve(
+                path: &Path,
+                label: &str,
+                library: libloading::Library,
+            ) -> Result<Self, BindingError> {
                 $(
                     // SAFETY: the symbol's type is the one of fmi2FunctionTypes.h for this
                     // name; the copied pointer is kept together with `library`.
@@ -309,7 +316,7 @@ macro_rules! fmi2_functions {
                                 concat!($symbol, "\0").as_bytes(),
                             )
                             .map_err(|_| BindingError::MissingSymbol {
-                                path: path.to_path_buf(),
+                                library: label.to_string(),
                                 symbol: $symbol,
                             })?
                     };
@@ -388,6 +395,12 @@ fmi2_functions! {
 impl Fmi2Library {
     /// Loads the shared library at `path` and resolves all 34 functions.
     pub fn load(path: &Path) -> Result<Self, BindingError> {
+        Self::load_labelled(path, &path.display().to_string())
+    }
+
+    /// As [`Fmi2Library::load`], naming the library `label` in errors (e.g. its place in the
+    /// FMU rather than in a temporary folder).
+    pub fn load_labelled(path: &Path, label: &str) -> Result<Self, BindingError> {
         if !path.is_file() {
             return Err(BindingError::NoBinary(path.to_path_buf()));
         }
@@ -395,10 +408,10 @@ impl Fmi2Library {
         // chose to run; this is the trust every FMI importer extends to it.
         let library =
             unsafe { libloading::Library::new(path) }.map_err(|source| BindingError::Load {
-                path: path.to_path_buf(),
+                library: label.to_string(),
                 source,
             })?;
-        Self::resolve(path, library)
+        Self::resolve(path, label, library)
     }
 
     pub fn path(&self) -> &Path {

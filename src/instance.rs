@@ -62,15 +62,16 @@ impl Fmu {
     pub fn open(path: &Path) -> std::result::Result<Arc<Fmu>, FmuError> {
         let (archive, description) = open_description(path)?;
         let binary = archive.binary_path(&description.co_simulation.model_identifier);
+        let relative = binary
+            .strip_prefix(archive.root())
+            .unwrap_or(&binary)
+            .display()
+            .to_string();
         if !binary.is_file() {
             let platforms = archive.platforms();
             return Err(FmuError::NoBinary {
                 path: path.display().to_string(),
-                binary: binary
-                    .strip_prefix(archive.root())
-                    .unwrap_or(&binary)
-                    .display()
-                    .to_string(),
+                binary: relative,
                 platforms: if platforms.is_empty() {
                     "none".to_string()
                 } else {
@@ -78,7 +79,8 @@ impl Fmu {
                 },
             });
         }
-        let library = Fmi2Library::load(&binary)?;
+        let label = format!("{relative} of {}", path.display());
+        let library = Fmi2Library::load_labelled(&binary, &label)?;
         Ok(Arc::new(Fmu {
             library,
             description,

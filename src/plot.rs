@@ -233,7 +233,15 @@ mod tests {
         {
             let root = BitMapBackend::with_buffer(&mut pixels, (200, 100)).into_drawing_area();
             let y = [0.0, 1.0, 0.5];
-            draw(&root, "t", "time", &[0.0, 1.0, 2.0], &[("y", &y[..])], false).unwrap();
+            draw(
+                &root,
+                "t",
+                "time",
+                &[0.0, 1.0, 2.0],
+                &[("y", &y[..])],
+                false,
+            )
+            .unwrap();
             root.present().unwrap();
         }
         // White background with the frame and the line drawn on it.

@@ -716,6 +716,12 @@ pub fn simulate(fmu: &Arc<Fmu>, options: &SimulationOptions) -> Result<Simulatio
             }
         }
         let step = next - time;
+        if step <= 0.0 {
+            // h below the resolution of t: the loop would not advance.
+            return Err(SimulationError::Experiment(format!(
+                "step {h} is too small to advance time from {time}"
+            )));
+        }
         let fmi_error = |source| SimulationError::Fmi { time, source };
         if let Some(input) = &input {
             input.apply(&mut instance, time, true).map_err(fmi_error)?;
