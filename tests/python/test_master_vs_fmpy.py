@@ -94,6 +94,25 @@ def test_mass_spring_damper_with_a_force_input_matches_fmpy(tmp_path):
     assert np.max(np.abs(free["x"] - got["x"])) > 0.1
 
 
+def test_last_step_is_shortened_to_the_stop_time(tmp_path):
+    """h = 0.3 does not divide 1: an FMU that can handle a variable step gets a last step of
+    0.1, as fmpy does (0, 0.3, 0.6, 0.9, 1)."""
+    fmu = built_fmu("Dahlquist")
+    got = simulate(fmu, tmp_path / "out.csv", "--stop-time", 1, "--step", 0.3)
+    reference = fmpy_simulate(fmu, stop_time=1.0, output_interval=0.3)
+    assert len(reference) == 5 and reference["time"][-1] == 1.0
+    assert_same_results(got, reference)
+
+
+def test_input_table_starting_late_holds_its_first_value(tmp_path):
+    fmu = built_fmu("MassSpringDamper")
+    force = write_input_csv(tmp_path / "late.csv", "F", [(0.5, 1.0), (1.0, 3.0)])
+    options = ["--stop-time", 1.5, "--step", 0.25, "--input", force]
+    got = simulate(fmu, tmp_path / "out.csv", *options)
+    reference = fmpy_simulate(fmu, stop_time=1.5, output_interval=0.25, input=read_csv(force))
+    assert_same_results(got, reference)
+
+
 def test_mass_spring_damper_selected_outputs(tmp_path):
     fmu = built_fmu("MassSpringDamper")
     got = simulate(fmu, tmp_path / "out.csv", "--stop-time", 2, "--step", 0.1, "--outputs", "v")
