@@ -419,8 +419,12 @@ pub fn winkler_deflection(p: f64, ei: f64, k: f64) -> f64 {
 
 /// Static deflection under a point load `p` of a rail `ei` on discrete springs `k_support`
 /// every `spacing`, load at `offset` (0 = over a support, 0.5 = mid-way, as a fraction of the
-/// spacing), rail of 2·`n_half` bays: Hermite cubic beam elements with a node at every support
-/// and one at the load, which are exact for a beam loaded at nodes.
+/// spacing), rail of 2·`n_half` bays, by Hermite cubic beam elements between the supports.
+/// - `node_at_load = true`: a node at the load too; beam elements loaded at their nodes are
+///   exact, so this is the exact deflection of the discretely supported rail.
+/// - `node_at_load = false`: nodes at the supports only, the load spread by the consistent
+///   load vector and the deflection under it interpolated by the shape functions — what a
+///   model with rail elements from sleeper to sleeper computes under a wheel between them.
 pub fn discrete_support_deflection(
     p: f64,
     ei: f64,
@@ -428,21 +432,18 @@ pub fn discrete_support_deflection(
     spacing: f64,
     offset: f64,
     n_half: usize,
+    node_at_load: bool,
 ) -> f64 {
-    // Node positions: supports at i·spacing, plus the load point.
     let load_x = offset * spacing;
     let mut xs: Vec<f64> = (0..=2 * n_half)
         .map(|i| (i as f64 - n_half as f64) * spacing)
         .collect();
-    let load_node = if offset.abs() < 1e-12 {
-        n_half
-    } else {
+    let on_support = offset.abs() < 1e-12;
+    if node_at_load && !on_support {
         xs.insert(n_half + 1, load_x);
-        n_half + 1
-    };
+    }
     let n = xs.len();
     let dofs = 2 * n;
-    // Banded matrix stored dense is fine for a few hundred nodes.
     let mut k = vec![vec![0.0; dofs]; dofs];
     for e in 0..n - 1 {
         let l = xs[e + 1] - xs[e];
@@ -453,22 +454,41 @@ pub fn discrete_support_deflection(
             [-12.0, -6.0 * l, 12.0, -6.0 * l],
             [6.0 * l, 2.0 * l * l, -6.0 * l, 4.0 * l * l],
         ];
-        let idx = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
         for a in 0..4 {
             for b in 0..4 {
-                k[idx[a]][idx[b]] += c * ke[a][b];
+                k[2 * e + a][2 * e + b] += c * ke[a][b];
             }
         }
     }
     for (i, &x) in xs.iter().enumerate() {
-        let is_support = ((x / spacing) - (x / spacing).round()).abs() < 1e-9;
-        if is_support {
+        if ((x / spacing) - (x / spacing).round()).abs() < 1e-9 {
             k[2 * i][2 * i] += k_support;
         }
     }
+    // The element holding the load and the Hermite shape functions there.
+    let e = xs
+        .iter()
+        .rposition(|&x| x <= load_x + 1e-12)
+        .unwrap()
+        .min(n - 2);
+    let l = xs[e + 1] - xs[e];
+    let t = (load_x - xs[e]) / l;
+    let shape = [
+        1.0 - 3.0 * t * t + 2.0 * t * t * t,
+        l * (t - 2.0 * t * t + t * t * t),
+        3.0 * t * t - 2.0 * t * t * t,
+        l * (t * t * t - t * t),
+    ];
     let mut f = vec![0.0; dofs];
-    f[2 * load_node] = p;
-    solve_dense(k, f)[2 * load_node]
+    for (a, na) in shape.iter().enumerate() {
+        f[2 * e + a] += p * na;
+    }
+    let x = solve_dense(k, f);
+    shape
+        .iter()
+        .enumerate()
+        .map(|(a, na)| na * x[2 * e + a])
+        .sum()
 }
 
 // ---------------------------------------------------------------------------------------------
