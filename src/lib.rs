@@ -27,6 +27,7 @@ pub mod results;
 pub mod simulation;
 pub mod sweep;
 
+pub use binding::Echo;
 pub use instance::{Fmu, FmuError, Instance, InstanceError, InstanceOptions};
 pub use model_description::ModelDescription;
 pub use results::{CsvTable, SimulationResult, Value};
