@@ -169,3 +169,39 @@ fn welch_recovers_the_variance_of_a_cosine() {
     let var: f64 = w.iter().map(|(_, s)| s * d_omega).sum();
     assert!((var / (0.5 * 0.003f64.powi(2)) - 1.0).abs() < 1e-3, "{var}");
 }
+
+/// DESIGN.md §1: the same seed gives a bit-identical run; another seed a different one; and
+/// the rough track does excite the car (reference: the smooth run of the same case).
+#[test]
+fn same_seed_same_run_through_the_model() {
+    use railbridge_fmu::model::Parameters;
+    let case = |roughness: Roughness, seed: i32| {
+        let p = Parameters {
+            roughness,
+            seed,
+            speed: 100.0,
+            spans: vec![25.8],
+            l_be: 2.58,
+            approach_length: 20.0,
+            ..Parameters::default()
+        };
+        let t_end = p.crossing_time();
+        let mut history = Vec::new();
+        common::run(p, t_end, |_, o| history.push(o.clone()));
+        history
+    };
+    let a = case(Roughness::GermanHigh, 3);
+    let b = case(Roughness::GermanHigh, 3);
+    let c = case(Roughness::GermanHigh, 4);
+    let smooth = case(Roughness::Smooth, 3);
+    assert!(a == b, "same seed, different runs");
+    assert!(a != c, "different seeds, same run");
+    let peak = |h: &[railbridge_fmu::model::Outputs]| h.last().unwrap().car_a_max;
+    eprintln!(
+        "car_a_max: smooth {:.4e}, german_high seed 3 {:.4e}, seed 4 {:.4e} m/s2",
+        peak(&smooth),
+        peak(&a),
+        peak(&c)
+    );
+    assert!(peak(&a) > 2.0 * peak(&smooth) && peak(&c) > 2.0 * peak(&smooth));
+}
