@@ -21,7 +21,7 @@
 //! For the Wouri track (≈1 km, 1–80 m) that is ≈1000 harmonics, ΔΩ ≈ 6.3e-3 rad/m.
 //!
 //! # The table
-//! Summing ~1000 cosines per wheel per step would cost ~50 µs; instead `h`, `h'`, `h''` are
+//! Summing ~1000 cosines per wheel per step would cost ~20 µs; instead `h`, `h'`, `h''` are
 //! computed once on a grid of `M = 2^m` nodes over the period (step ≤ `lambda_min`/50) by three
 //! inverse FFTs (exact sums, O(M log M): a few ms for 1 km), and evaluated anywhere by quintic
 //! Hermite interpolation from the six nodal values of the cell (≈ 40 flops). Its error is

@@ -3,8 +3,10 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
-    LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Conj, MatMut, Par, Side};
@@ -139,6 +141,55 @@ impl Csr {
     }
 }
 
+/// Two matrices on one sparsity pattern, so that y += A u + B w is one pass over the
+/// indices (the mass and damping products of every Newmark right-hand side).
+#[derive(Clone, Debug)]
+pub struct CsrPair {
+    row_ptr: Vec<usize>,
+    col: Vec<u32>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl CsrPair {
+    pub fn new(a: &Assembly, b: &Assembly) -> CsrPair {
+        let mut both = Assembly::new(a.n);
+        both.entries
+            .extend(a.entries.iter().map(|&(i, j, _)| (i, j, 1.0)));
+        both.entries
+            .extend(b.entries.iter().map(|&(i, j, _)| (i, j, 1.0)));
+        let pattern = both.to_csr();
+        let (ca, cb) = (a.to_csr(), b.to_csr());
+        let mut pair = CsrPair {
+            row_ptr: pattern.row_ptr.clone(),
+            col: pattern.col.iter().map(|&j| j as u32).collect(),
+            a: vec![0.0; pattern.nnz()],
+            b: vec![0.0; pattern.nnz()],
+        };
+        for i in 0..a.n {
+            for k in pattern.row_ptr[i]..pattern.row_ptr[i + 1] {
+                let j = pattern.col[k];
+                pair.a[k] = ca.get(i, j);
+                pair.b[k] = cb.get(i, j);
+            }
+        }
+        pair
+    }
+
+    /// y += A u + B w.
+    pub fn mul_add(&self, u: &[f64], w: &[f64], y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate().take(self.row_ptr.len() - 1) {
+            let (s, e) = (self.row_ptr[i], self.row_ptr[i + 1]);
+            let mut acc = 0.0;
+            for ((&j, &a), &b) in self.col[s..e].iter().zip(&self.a[s..e]).zip(&self.b[s..e]) {
+                let j = j as usize;
+                acc += a * u[j] + b * w[j];
+            }
+            *yi += acc;
+        }
+    }
+}
+
 /// The sparse LLᵀ factor of a symmetric positive definite matrix, with its work space, so a
 /// solve allocates nothing.
 pub struct Cholesky {
@@ -166,7 +217,12 @@ impl Cholesky {
             mat.symbolic(),
             Side::Lower,
             SymmetricOrdering::Amd,
-            Default::default(),
+            CholeskySymbolicParams {
+                // Simplicial: these factors (~6 values per column) are too sparse for
+                // supernodes to pay; measured 4.6x faster per solve on the Wouri track.
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+                ..Default::default()
+            },
         )
         .map_err(|e| format!("symbolic Cholesky: {e:?}"))?;
         let mut values = vec![0.0; symbolic.len_val()];
@@ -236,6 +292,26 @@ mod tests {
         chol.solve_in_place(&mut b);
         for i in 0..n {
             assert!((b[i] - x[i]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn pair_product_equals_the_two_products() {
+        let n = 6;
+        let (mut a, mut b) = (Assembly::new(n), Assembly::new(n));
+        for i in 0..n {
+            a.add(i, i, 1.0 + i as f64);
+            b.add(i, (i + 2) % n, 0.5 * i as f64);
+        }
+        let u: Vec<f64> = (0..n).map(|i| i as f64 - 2.0).collect();
+        let w: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
+        let mut expected = vec![0.0; n];
+        a.to_csr().mul_add(&u, &mut expected);
+        b.to_csr().mul_add(&w, &mut expected);
+        let mut got = vec![0.0; n];
+        CsrPair::new(&a, &b).mul_add(&u, &w, &mut got);
+        for i in 0..n {
+            assert!((got[i] - expected[i]).abs() < 1e-14);
         }
     }
 

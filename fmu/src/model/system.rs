@@ -10,7 +10,7 @@ use super::deck::{Deck, ShapeVec};
 use super::irregularity::{Irregularity, Profile};
 use super::newmark::Newmark;
 use super::parameters::{ParameterError, Parameters, TrackModel};
-use super::sparse::{Assembly, Csr};
+use super::sparse::{Assembly, Csr, CsrPair};
 use super::track::Track;
 use super::vehicle::Train;
 use thiserror::Error;
@@ -173,6 +173,8 @@ struct Model {
     m_t: Csr,
     c_t: Csr,
     k_t: Csr,
+    /// M and C of the track/deck on one pattern, for the right-hand sides.
+    mc_t: CsrPair,
     midspans: Vec<ShapeVec>,
     frequencies_hz: Vec<f64>,
     /// Farthest position any axle may reach.
@@ -207,6 +209,15 @@ pub struct System {
     model: Model,
     state: State,
     solvers: Vec<StepSolver>,
+    scratch: Scratch,
+}
+
+/// Work vectors of a step, kept so that stepping does not allocate them.
+#[derive(Default)]
+struct Scratch {
+    ym: Vec<f64>,
+    yc: Vec<f64>,
+    rhs: Vec<f64>,
 }
 
 impl Model {
@@ -343,44 +354,35 @@ impl Model {
             .collect()
     }
 
-    /// y += (M or C)(at these contacts) · u, for the whole system.
-    fn mul_add(&self, which: Matrix, contacts: &[Contact], u: &[f64], y: &mut [f64]) {
+    /// y += M u + C w for the whole system at these contacts: the track/deck in one sparse
+    /// pass, the vehicles' dense blocks, and the moving wheel terms.
+    fn mass_damping_mul_add(&self, contacts: &[Contact], u: &[f64], w: &[f64], y: &mut [f64]) {
         let (ut, uv) = u.split_at(self.n_t);
+        let (wt, wv) = w.split_at(self.n_t);
         let (yt, yv) = y.split_at_mut(self.n_t);
-        let (sparse, dense) = match which {
-            Matrix::Mass => (&self.m_t, &self.train.m),
-            Matrix::Damping => (&self.c_t, &self.train.c),
-        };
-        sparse.mul_add(ut, yt);
+        self.mc_t.mul_add(ut, wt, yt);
         let b = self.train.block;
+        let (m, c) = (&self.train.m, &self.train.c);
         for j in 0..self.train.n_vehicles {
             for r in 0..b {
-                let row = &dense[r * b..(r + 1) * b];
-                yv[j * b + r] += (0..b).map(|c| row[c] * uv[j * b + c]).sum::<f64>();
+                let mut acc = 0.0;
+                for col in 0..b {
+                    acc += m[r * b + col] * uv[j * b + col] + c[r * b + col] * wv[j * b + col];
+                }
+                yv[j * b + r] += acc;
             }
         }
         for (axle, c) in self.train.axles.iter().zip(contacts) {
-            match which {
-                Matrix::Mass if axle.m != 0.0 => c.n.axpy(axle.m * c.n.dot(ut), yt),
-                Matrix::Damping if axle.c != 0.0 => {
-                    // c (N·u_t − b·u_v) on the track, −c N·u_t on the vehicle; c b bᵀ is in C_v.
-                    let nu = c.n.dot(ut);
-                    let bu: f64 = axle.b.iter().map(|&(d, v)| v * uv[d]).sum();
-                    c.n.axpy(axle.c * (nu - bu), yt);
-                    for &(d, v) in &axle.b {
-                        yv[d] -= axle.c * nu * v;
-                    }
-                }
-                _ => {}
+            // Wheelset mass m N Nᵀ; primary damper c (N·w_t − b·w_v) on the track and
+            // −c N·w_t on the vehicle (its c b bᵀ part is in the vehicle block).
+            let nw = c.n.dot(wt);
+            let bw: f64 = axle.b.iter().map(|&(d, v)| v * wv[d]).sum();
+            c.n.axpy(axle.m * c.n.dot(ut) + axle.c * (nw - bw), yt);
+            for &(d, v) in &axle.b {
+                yv[d] -= axle.c * nw * v;
             }
         }
     }
-}
-
-#[derive(Clone, Copy)]
-enum Matrix {
-    Mass,
-    Damping,
 }
 
 impl System {
@@ -446,6 +448,7 @@ impl System {
             m_t: m.to_csr(),
             c_t: c.to_csr(),
             k_t: k.to_csr(),
+            mc_t: CsrPair::new(&m, &c),
             midspans,
             frequencies_hz: omega
                 .iter()
@@ -485,6 +488,11 @@ impl System {
         };
         update_envelopes(&model, &mut state);
         Ok(System {
+            scratch: Scratch {
+                ym: vec![0.0; n],
+                yc: vec![0.0; n],
+                rhs: vec![0.0; n],
+            },
             model,
             state,
             solvers: Vec::new(),
@@ -530,7 +538,13 @@ impl System {
         let solver = self.solver_for(h)?;
         for i in 0..steps as u64 {
             let t_i = now + (i + 1) as f64 * h;
-            step(&self.model, &mut self.state, &mut self.solvers[solver], t_i)?;
+            step(
+                &self.model,
+                &mut self.state,
+                &mut self.solvers[solver],
+                &mut self.scratch,
+                t_i,
+            )?;
         }
         self.state.time = t;
         Ok(())
@@ -653,9 +667,7 @@ impl System {
             self.model
                 .contacts(self.state.front_x, self.state.speed, 0.0, self.state.time)?;
         self.model
-            .mul_add(Matrix::Mass, &contacts, &self.state.x, &mut y);
-        self.model
-            .mul_add(Matrix::Damping, &contacts, &self.state.v, &mut y);
+            .mass_damping_mul_add(&contacts, &self.state.x, &self.state.v, &mut y);
         let n_t = self.model.n_t;
         self.solvers[i].solver.solve_track(&mut y[..n_t]);
         Ok(y[0])
@@ -673,7 +685,13 @@ fn canonical_step(h: f64, dt: f64) -> f64 {
 }
 
 /// One Newmark step to time `t`.
-fn step(model: &Model, s: &mut State, solver: &mut StepSolver, t: f64) -> Result<(), StepError> {
+fn step(
+    model: &Model,
+    s: &mut State,
+    solver: &mut StepSolver,
+    scratch: &mut Scratch,
+    t: f64,
+) -> Result<(), StepError> {
     let nm = solver.newmark;
     let h = nm.h;
     // Train kinematics: constant acceleration over the step; the train stops, never reverses.
@@ -688,24 +706,20 @@ fn step(model: &Model, s: &mut State, solver: &mut StepSolver, t: f64) -> Result
     }
     let accel_now = if s.speed > 0.0 { accel } else { 0.0 };
     let contacts = model.contacts(s.front_x, s.speed, accel_now, t)?;
-    let n = model.n();
-    let mut ym = vec![0.0; n];
-    let mut yc = vec![0.0; n];
-    nm.predictors(&s.x, &s.v, &s.a, &mut ym, &mut yc);
-    let mut rhs = vec![0.0; n];
-    model.forces(&contacts, true, &mut rhs);
-    model.mul_add(Matrix::Mass, &contacts, &ym, &mut rhs);
-    model.mul_add(Matrix::Damping, &contacts, &yc, &mut rhs);
+    let Scratch { ym, yc, rhs } = scratch;
+    nm.predictors(&s.x, &s.v, &s.a, ym, yc);
+    model.forces(&contacts, true, rhs);
+    model.mass_damping_mul_add(&contacts, ym, yc, rhs);
     // The known part of the wheelset's convective acceleration, 2v N′ẋ (ẋ = a1 X − yc).
     for (axle, c) in model.train.axles.iter().zip(&contacts) {
         if axle.m != 0.0 {
-            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(&yc), &mut rhs);
+            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(yc), rhs);
         }
     }
     let couplings = model.couplings(&contacts, Some(&nm));
     solver
         .solver
-        .solve(&couplings, &mut rhs)
+        .solve(&couplings, rhs)
         .map_err(|why| StepError::Numerical { t, why })?;
     if rhs.iter().any(|v| !v.is_finite()) {
         return Err(StepError::Numerical {
@@ -713,7 +727,7 @@ fn step(model: &Model, s: &mut State, solver: &mut StepSolver, t: f64) -> Result
             why: "the solution is not finite".into(),
         });
     }
-    nm.correct(&rhs, &mut s.x, &mut s.v, &mut s.a);
+    nm.correct(rhs, &mut s.x, &mut s.v, &mut s.a);
     s.time = t;
     update_envelopes(model, s);
     Ok(())

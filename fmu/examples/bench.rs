@@ -1,0 +1,91 @@
+//! Benchmark of the physics core (not a test): the seed's Wouri crossing (6 × 129 m continuous,
+//! 100 m approaches, car_10dof, 220 km/h, german_low, default dt), then the per-step cost on
+//! bridges 2× and 4× longer, each against its floor: one sparse solve with the track factor
+//! plus the M and C products of the same system.
+
+use railbridge_fmu::model::{Parameters, Roughness, System};
+use std::time::Instant;
+
+fn peak_rss_mb() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+fn wouri(spans: usize) -> Parameters {
+    Parameters {
+        roughness: Roughness::GermanLow,
+        spans: vec![129.0; spans],
+        ..Parameters::default()
+    }
+}
+
+/// Per-step wall time of `steps` steps of dt, and of the floor, in µs.
+fn per_step(p: &Parameters, steps: usize) -> Result<(f64, f64, usize), Box<dyn std::error::Error>> {
+    let mut sys = System::new(p.clone())?;
+    sys.advance_to(p.dt)?; // factor outside the timing
+    let t = Instant::now();
+    for k in 0..steps {
+        sys.advance_to(p.dt * (k + 2) as f64)?;
+    }
+    let step = t.elapsed().as_secs_f64() / steps as f64 * 1e6;
+    let t = Instant::now();
+    let mut sink = 0.0;
+    for _ in 0..steps {
+        sink += sys.floor_step()?;
+    }
+    let floor = t.elapsed().as_secs_f64() / steps as f64 * 1e6;
+    std::hint::black_box(sink);
+    Ok((step, floor, sys.dof_count()))
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let p = wouri(6);
+    let t0 = Instant::now();
+    let mut sys = System::new(p.clone())?;
+    let build = t0.elapsed().as_secs_f64();
+    let stop = p.crossing_time();
+    let t1 = Instant::now();
+    sys.advance_to(stop)?;
+    let run = t1.elapsed().as_secs_f64();
+    let steps = (stop / p.dt).ceil();
+    let (factor, column_solves) = sys.solver_stats();
+    println!(
+        "Wouri crossing, 220 km/h, german_low, dt = {} s: {} unknowns",
+        p.dt,
+        sys.dof_count()
+    );
+    println!("  build (assembly, deck modes, static equilibrium): {build:.3} s");
+    println!(
+        "  crossing: {stop:.2} s simulated in {run:.3} s wall = {:.2} simulated s per wall s",
+        stop / run
+    );
+    println!(
+        "  {steps} steps, {:.1} µs per step; factor L holds {factor} values; {column_solves} column solves ({:.3} per step)",
+        run / steps * 1e6,
+        column_solves as f64 / steps
+    );
+    let o = sys.outputs();
+    println!(
+        "  peaks: deck {:.4} m, rail {:.4} m, deck acc {:.3} m/s², car acc {:.3} m/s²",
+        o.deck_w_max, o.rail_w_max, o.deck_a_max, o.car_a_max
+    );
+    println!("  peak resident memory so far: {:.1} MB", peak_rss_mb());
+    println!("per step (µs), 2000 steps each, against the floor (one solve + M, C products):");
+    for spans in [6, 12, 24] {
+        let (step, floor, n) = per_step(&wouri(spans), 2000)?;
+        println!(
+            "  {:>4} m bridge, {n:>6} unknowns: step {step:7.1}  floor {floor:7.1}  ratio {:.2}  per unknown {:.1} ns",
+            129 * spans,
+            step / floor,
+            step / n as f64 * 1e3
+        );
+    }
+    println!("peak resident memory: {:.1} MB", peak_rss_mb());
+    Ok(())
+}
