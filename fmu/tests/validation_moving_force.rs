@@ -4,7 +4,8 @@
 //! 1. Undamped simply supported span, speed parameter α = v/(2 f1 L) = 0.25, 0.5, 0.75, 1.5:
 //!    peak midspan deflection against Frýba's closed-form modal series (forced phase and the
 //!    free vibration after the force leaves; 199 modes), within 1 %.
-//! 2. Very slow crossing (α ≈ 0.008, ξ = 5 %): peak midspan deflections of every span equal the
+//! 2. Very slow crossing (α ≈ 0.004, ξ = 5 %; the dynamic terms are of relative size ~α):
+//!    peak midspan deflections (down, and up where the girder lifts) of every span equal the
 //!    extrema of the static influence line (own solve: closed-form simply supported deflections,
 //!    interior reactions as redundants), one span, continuous two and three spans, and a chain
 //!    of simply supported spans, within 1 %.
@@ -98,7 +99,7 @@ fn quasi_static_case(spans: &[f64], continuous: bool) {
     let mut p = direct_deck(spans, 1.25);
     p.continuous = continuous;
     p.xi_b = 0.05;
-    let v = 2.0;
+    let v = 1.0;
     p.speed = v * 3.6;
     p.dt = 0.005;
     let force = p.p;
