@@ -284,6 +284,10 @@ fn bad_arguments_are_errors_not_crashes() {
         s.set_real("speed", 50.0),
         "fixed parameter",
     );
+    // SAFETY: two value references and room for two values.
+    let too_many =
+        unsafe { (api.get_integer)(s.c, [vr("seed"), 123_456].as_ptr(), 2, i.as_mut_ptr()) };
+    errors_after("unknown vr in a get", too_many, "123456");
     errors_after("h = 0", s.step(0.0, 0.0), "communicationStepSize");
     errors_after("h < 0", s.step(0.0, -0.1), "communicationStepSize");
     errors_after("wrong time", s.step(0.2, 0.1), "currentCommunicationPoint");

@@ -37,7 +37,7 @@ fn check_or_bless(relative: &str, generated: &str) {
 
 #[test]
 fn committed_model_description_is_generated() {
-    check_or_bless("modelDescription.xml", model_description::xml());
+    check_or_bless("modelDescription.xml", &model_description::xml());
 }
 
 #[test]

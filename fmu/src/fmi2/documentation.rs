@@ -66,7 +66,7 @@ fn variable_table(out: &mut String, causality: Causality) {
                 max
             );
         }
-        let _ = writeln!(out, "<td>{}</td></tr>", escape(&v.description));
+        let _ = writeln!(out, "<td>{}</td></tr>", escape(v.description));
     }
     out.push_str("</table>\n");
 }

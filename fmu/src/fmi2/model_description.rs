@@ -1,9 +1,11 @@
 //! `modelDescription.xml`, written from the variable table. The committed
 //! `modelDescription/modelDescription.xml` is this text (a test fails when they drift), and the
 //! GUID is a hash of it, so any change to the interface changes the GUID.
+//!
+//! Nothing is cached in statics (an unloaded library must leave no heap behind): the GUID is
+//! recomputed by streaming the text through the hash, which takes microseconds.
 
-use std::fmt::Write;
-use std::sync::LazyLock;
+use std::fmt::{self, Write};
 
 use super::logging::Category;
 use super::variables::{Causality, Kind, TABLE, UNITS, fmt_real};
@@ -17,37 +19,43 @@ pub const DEFAULT_STEP_SIZE: f64 = 0.01;
 
 const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
 
-static XML: LazyLock<(String, String)> = LazyLock::new(|| {
-    let draft = render(GUID_PLACEHOLDER);
-    let h = fnv1a_128(draft.as_bytes());
-    let guid = format!(
+/// The model description, exactly as the FMU ships it.
+pub fn xml() -> String {
+    let mut text = String::new();
+    // Writing into a String cannot fail.
+    let _ = render(&mut text, &guid());
+    text
+}
+
+/// The GUID fmi2Instantiate checks: FNV-1a 128 of the description with a placeholder GUID.
+pub fn guid() -> String {
+    let mut hash = Fnv1a128(FNV_OFFSET);
+    let _ = render(&mut hash, GUID_PLACEHOLDER);
+    let h = hash.0;
+    format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
         (h >> 96) as u32,
         (h >> 80) as u16,
         (h >> 64) as u16,
         (h >> 48) as u16,
         h & 0xffff_ffff_ffff
-    );
-    (render(&guid), guid)
-});
-
-/// The model description, exactly as the FMU ships it.
-pub fn xml() -> &'static str {
-    &XML.0
+    )
 }
 
-/// The GUID fmi2Instantiate checks.
-pub fn guid() -> &'static str {
-    &XML.1
-}
+const FNV_OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
+const FNV_PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
 
-/// FNV-1a, 128 bit: a fixed, documented hash (std's hasher may change between Rust releases).
-fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
-    const PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
+/// FNV-1a, 128 bit, as a text sink: a fixed, documented hash (std's hasher may change between
+/// Rust releases).
+struct Fnv1a128(u128);
+
+impl Write for Fnv1a128 {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        for &b in s.as_bytes() {
+            self.0 = (self.0 ^ b as u128).wrapping_mul(FNV_PRIME);
+        }
+        Ok(())
+    }
 }
 
 pub fn escape(text: &str) -> String {
@@ -65,9 +73,7 @@ pub fn escape(text: &str) -> String {
     out
 }
 
-fn render(guid: &str) -> String {
-    let mut x = String::new();
-    // Writing to a String cannot fail; the `let _` keep the lines short.
+fn render(x: &mut impl Write, guid: &str) -> fmt::Result {
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
@@ -86,7 +92,7 @@ fn render(guid: &str) -> String {
         r#"  <CoSimulation modelIdentifier="{MODEL_IDENTIFIER}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#
     );
 
-    x.push_str("  <UnitDefinitions>\n");
+    let _ = x.write_str("  <UnitDefinitions>\n");
     for u in UNITS {
         let mut base = String::new();
         for (symbol, exponent) in [("kg", u.kg), ("m", u.m), ("s", u.s)] {
@@ -103,9 +109,9 @@ fn render(guid: &str) -> String {
             escape(u.name)
         );
     }
-    x.push_str("  </UnitDefinitions>\n");
+    let _ = x.write_str("  </UnitDefinitions>\n");
 
-    x.push_str("  <TypeDefinitions>\n");
+    let _ = x.write_str("  <TypeDefinitions>\n");
     for ty in [&ROUGHNESS, &VEHICLE_MODEL, &TRACK_MODEL] {
         let _ = writeln!(
             x,
@@ -113,7 +119,7 @@ fn render(guid: &str) -> String {
             ty.name,
             escape(ty.description)
         );
-        x.push_str("      <Enumeration>\n");
+        let _ = x.write_str("      <Enumeration>\n");
         for (name, value, description) in ty.items {
             let _ = writeln!(
                 x,
@@ -121,11 +127,11 @@ fn render(guid: &str) -> String {
                 escape(description)
             );
         }
-        x.push_str("      </Enumeration>\n    </SimpleType>\n");
+        let _ = x.write_str("      </Enumeration>\n    </SimpleType>\n");
     }
-    x.push_str("  </TypeDefinitions>\n");
+    let _ = x.write_str("  </TypeDefinitions>\n");
 
-    x.push_str("  <LogCategories>\n");
+    let _ = x.write_str("  <LogCategories>\n");
     for c in Category::ALL {
         let _ = writeln!(
             x,
@@ -134,7 +140,7 @@ fn render(guid: &str) -> String {
             escape(c.description())
         );
     }
-    x.push_str("  </LogCategories>\n");
+    let _ = x.write_str("  </LogCategories>\n");
 
     let _ = writeln!(
         x,
@@ -143,7 +149,7 @@ fn render(guid: &str) -> String {
         fmt_real(DEFAULT_STEP_SIZE)
     );
 
-    x.push_str("  <ModelVariables>\n");
+    let _ = x.write_str("  <ModelVariables>\n");
     for (i, v) in TABLE.variables.iter().enumerate() {
         let causality = v.causality();
         let (variability, initial) = match causality {
@@ -157,7 +163,7 @@ fn render(guid: &str) -> String {
             r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}"{variability}{initial}>"#,
             escape(v.name),
             v.vr,
-            escape(&v.description),
+            escape(v.description),
             causality.as_str()
         );
         let start = v
@@ -188,14 +194,14 @@ fn render(guid: &str) -> String {
             Kind::String { .. } => format!("<String{start}/>"),
         };
         let _ = writeln!(x, "      {element}");
-        x.push_str("    </ScalarVariable>\n");
+        let _ = x.write_str("    </ScalarVariable>\n");
     }
-    x.push_str("  </ModelVariables>\n");
+    let _ = x.write_str("  </ModelVariables>\n");
 
     // Outputs depend on the input only through the dynamics, never directly at a communication
     // point: no direct feedthrough (empty dependencies). At initialization they depend on the
     // parameters (dependencies omitted = on all knowns).
-    x.push_str("  <ModelStructure>\n    <Outputs>\n");
+    let _ = x.write_str("  <ModelStructure>\n    <Outputs>\n");
     for (i, _) in TABLE
         .variables
         .iter()
@@ -204,7 +210,7 @@ fn render(guid: &str) -> String {
     {
         let _ = writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, i + 1);
     }
-    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    let _ = x.write_str("    </Outputs>\n    <InitialUnknowns>\n");
     for (i, _) in TABLE
         .variables
         .iter()
@@ -213,8 +219,7 @@ fn render(guid: &str) -> String {
     {
         let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
     }
-    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
-    x
+    x.write_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n")
 }
 
 #[cfg(test)]
@@ -224,11 +229,15 @@ mod tests {
     #[test]
     fn guid_is_stable_and_shaped_like_one() {
         let g = guid();
+        assert_eq!(g, guid());
         assert_eq!(g.len(), 38, "{g}");
         assert!(g.starts_with('{') && g.ends_with('}'));
         assert_ne!(g, GUID_PLACEHOLDER);
+        // FNV-1a 128 of "a" (published test vector).
+        let mut h = Fnv1a128(FNV_OFFSET);
+        h.write_str("a").unwrap();
+        assert_eq!(h.0, 0xd228_cb69_6f1a_8caf_7891_2b70_4e4a_8964);
         assert!(xml().contains(&format!(r#"guid="{g}""#)));
-        assert_ne!(fnv1a_128(b"a"), fnv1a_128(b"b"));
     }
 
     #[test]

@@ -31,7 +31,7 @@ impl Snapshot {
         let mut w = Writer::default();
         w.bytes(MAGIC);
         w.u32(FORMAT_VERSION);
-        w.text(guid());
+        w.text(&guid());
         w.u8(self.mode.code());
         w.f64(self.start_time);
         w.optional_f64(self.stop_time);

@@ -4,13 +4,12 @@
 //! Everything else is derived from this table: `modelDescription.xml`, the documentation page,
 //! the get/set functions and the parameter part of a serialized FMU state. Start values are read
 //! from `Parameters::default()`, so the XML cannot disagree with the model's defaults.
-
-use std::collections::HashMap;
-use std::sync::LazyLock;
+//!
+//! The table is a `static` without heap data, so an unloaded library leaves nothing behind.
 
 use crate::model::{
-    MAX_SPANS, Outputs, ParameterError, Parameters, Roughness, TrackModel, VehicleModel,
-    format_spans, parse_spans,
+    Outputs, ParameterError, Parameters, Roughness, TrackModel, VehicleModel, format_spans,
+    parse_spans,
 };
 
 /// An FMI Enumeration type (`<SimpleType>` in TypeDefinitions).
@@ -160,8 +159,6 @@ impl BaseType {
     }
 }
 
-pub type OutputFn = Box<dyn Fn(&Outputs) -> f64 + Send + Sync>;
-
 /// How a Real variable is read and written.
 pub enum RealAccess {
     Parameter {
@@ -177,7 +174,7 @@ pub enum RealAccess {
     },
     /// The one input, `acceleration`: held by the FMI layer and passed to the model.
     Input,
-    Output(OutputFn),
+    Output(fn(&Outputs) -> f64),
 }
 
 /// What a variable is, by FMI type, with its access to the model.
@@ -213,7 +210,7 @@ pub enum Kind {
 pub struct Variable {
     pub name: &'static str,
     pub vr: u32,
-    pub description: String,
+    pub description: &'static str,
     pub kind: Kind,
 }
 
@@ -266,62 +263,51 @@ pub fn fmt_real(v: f64) -> String {
 /// Value references by range: parameters from 1, the input at 1000, outputs from 2000.
 pub const INPUT_ACCELERATION: u32 = 1000;
 
-/// The table, in the order of `<ModelVariables>`, plus a lookup by value reference.
+/// The table, in the order of `<ModelVariables>` (and of increasing value reference).
 pub struct Table {
-    pub variables: Vec<Variable>,
-    by_vr: HashMap<u32, usize>,
+    pub variables: &'static [Variable],
 }
 
 impl Table {
-    pub fn get(&self, vr: u32) -> Option<&Variable> {
-        self.by_vr.get(&vr).map(|&i| &self.variables[i])
+    pub fn get(&self, vr: u32) -> Option<&'static Variable> {
+        let i = self.variables.binary_search_by_key(&vr, |v| v.vr).ok()?;
+        Some(&self.variables[i])
     }
 
-    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+    pub fn by_name(&self, name: &str) -> Option<&'static Variable> {
         self.variables.iter().find(|v| v.name == name)
     }
 
-    /// 1-based index in `<ModelVariables>`, as ModelStructure refers to variables.
-    pub fn index_of(&self, vr: u32) -> Option<usize> {
-        self.by_vr.get(&vr).map(|&i| i + 1)
-    }
-
-    pub fn parameters(&self) -> impl Iterator<Item = &Variable> {
+    pub fn parameters(&self) -> impl Iterator<Item = &'static Variable> {
         self.variables
             .iter()
             .filter(|v| v.causality() == Causality::Parameter)
     }
 
-    pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
+    pub fn outputs(&self) -> impl Iterator<Item = &'static Variable> {
         self.variables
             .iter()
             .filter(|v| v.causality() == Causality::Output)
     }
 }
 
-pub static TABLE: LazyLock<Table> = LazyLock::new(|| {
-    let variables = build();
-    let mut by_vr = HashMap::new();
-    for (i, v) in variables.iter().enumerate() {
-        let previous = by_vr.insert(v.vr, i);
-        assert!(previous.is_none(), "value reference {} used twice", v.vr);
-    }
-    Table { variables, by_vr }
-});
+pub static TABLE: Table = Table {
+    variables: VARIABLES,
+};
 
-fn real(
+const fn real(
     name: &'static str,
     vr: u32,
     unit: &'static str,
     (min, max): (f64, f64),
-    description: &str,
+    description: &'static str,
     get: fn(&Parameters) -> f64,
     set: fn(&mut Parameters, f64),
 ) -> Variable {
     Variable {
         name,
         vr,
-        description: description.to_string(),
+        description,
         kind: Kind::Real {
             unit,
             min: Some(min),
@@ -331,12 +317,12 @@ fn real(
     }
 }
 
-fn output(
+const fn output(
     name: &'static str,
     vr: u32,
     unit: &'static str,
-    description: String,
-    get: OutputFn,
+    description: &'static str,
+    get: fn(&Outputs) -> f64,
 ) -> Variable {
     Variable {
         name,
@@ -351,19 +337,73 @@ fn output(
     }
 }
 
-fn enumeration(
+const fn enumeration(
     name: &'static str,
     vr: u32,
     ty: &'static EnumType,
+    description: &'static str,
     get: fn(&Parameters) -> i32,
     set: fn(&mut Parameters, i32) -> bool,
 ) -> Variable {
     Variable {
         name,
         vr,
-        description: format!("{}: {}", ty.description, ty.legend()),
+        description,
         kind: Kind::Enumeration { ty, get, set },
     }
+}
+
+/// `deck_w[k]` (1-based k, 0-based i), and likewise below.
+macro_rules! deck_w {
+    ($k:literal, $i:literal) => {
+        output(
+            concat!("deck_w[", $k, "]"),
+            2000 + $k,
+            "m",
+            concat!(
+                "deck deflection at the middle of span ",
+                $k,
+                " (0 where there is no span ",
+                $k,
+                ")"
+            ),
+            |o| o.deck_w[$i],
+        )
+    };
+}
+
+macro_rules! deck_a {
+    ($k:literal, $i:literal) => {
+        output(
+            concat!("deck_a[", $k, "]"),
+            2010 + $k,
+            "m/s2",
+            concat!(
+                "deck acceleration at the middle of span ",
+                $k,
+                " (0 where there is no span ",
+                $k,
+                ")"
+            ),
+            |o| o.deck_a[$i],
+        )
+    };
+}
+
+macro_rules! contact_force {
+    ($h:literal, $i:literal) => {
+        output(
+            concat!("contact_force[", $h, "]"),
+            2030 + $h,
+            "N",
+            concat!(
+                "wheel-rail (direct track: wheel-deck) contact force of axle ",
+                $h,
+                " of the first vehicle, compression positive"
+            ),
+            |o| o.contact_force[$i],
+        )
+    };
 }
 
 // Physical ranges: wide enough for any railway bridge, narrow enough to catch a unit slip.
@@ -373,22 +413,24 @@ const DAMPING: (f64, f64) = (0.0, 1.0e9);
 const MODULUS: (f64, f64) = (0.0, 1.0e12);
 
 #[rustfmt::skip]
-fn build() -> Vec<Variable> {
-    let mut v = vec![
+static VARIABLES: &[Variable] = &[
         // --- the run ---
         real("speed", 1, "km/h", (0.0, 600.0), "train speed at t = 0",
             |p| p.speed, |p, x| p.speed = x),
         enumeration("roughness", 2, &ROUGHNESS,
+            "track irregularity class (German PSD, seed eqs 1-4): 1 smooth, 2 german_low, 3 german_high",
             |p| p.roughness as i32, |p, i| Roughness::from_index(i).map(|r| p.roughness = r).is_some()),
         Variable { name: "seed", vr: 3,
-            description: "irregularity sample; the same seed gives a bit-identical run".into(),
+            description: "irregularity sample; the same seed gives a bit-identical run",
             kind: Kind::Integer { min: 0, max: i32::MAX, get: |p| p.seed, set: |p, i| p.seed = i } },
         enumeration("vehicle_model", 4, &VEHICLE_MODEL,
+            "how the train loads the track: 1 moving_force, 2 sprung_mass, 3 car_10dof",
             |p| p.vehicle_model as i32, |p, i| VehicleModel::from_index(i).map(|m| p.vehicle_model = m).is_some()),
         enumeration("track_model", 5, &TRACK_MODEL,
+            "what carries the wheels: 1 direct, 2 ballasted",
             |p| p.track_model as i32, |p, i| TrackModel::from_index(i).map(|m| p.track_model = m).is_some()),
         Variable { name: "n_vehicles", vr: 6,
-            description: "number of identical cars in the train".into(),
+            description: "number of identical cars in the train",
             kind: Kind::Integer { min: 1, max: 100, get: |p| p.n_vehicles, set: |p, i| p.n_vehicles = i } },
         real("vehicle_spacing", 7, "m", (0.0, 1000.0), "distance between the centres of consecutive cars",
             |p| p.vehicle_spacing, |p, x| p.vehicle_spacing = x),
@@ -450,12 +492,12 @@ fn build() -> Vec<Variable> {
         real("l_sp", 32, "m", (0.0, 10.0), "sleeper spacing",
             |p| p.l_sp, |p, x| p.l_sp = x),
         Variable { name: "k_sb_ground", vr: 33,
-            description: "ballast/subgrade stiffness off the bridge (approaches on firm ground); defaults to k_sb".into(),
+            description: "ballast/subgrade stiffness off the bridge (approaches on firm ground); defaults to k_sb",
             kind: Kind::Real { unit: "N/m", min: Some(STIFFNESS.0), max: Some(STIFFNESS.1),
                 access: RealAccess::Optional { get: |p| p.k_sb_ground, set: |p, x| p.k_sb_ground = x,
                     effective: |p| p.k_sb_ground() } } },
         Variable { name: "c_sb_ground", vr: 34,
-            description: "ballast/subgrade damping off the bridge (approaches on firm ground); defaults to c_sb".into(),
+            description: "ballast/subgrade damping off the bridge (approaches on firm ground); defaults to c_sb",
             kind: Kind::Real { unit: "N.s/m", min: Some(DAMPING.0), max: Some(DAMPING.1),
                 access: RealAccess::Optional { get: |p| p.c_sb_ground, set: |p, x| p.c_sb_ground = x,
                     effective: |p| p.c_sb_ground() } } },
@@ -473,11 +515,11 @@ fn build() -> Vec<Variable> {
         real("l_be", 39, "m", (0.0, 1000.0), "deck element length",
             |p| p.l_be, |p, x| p.l_be = x),
         Variable { name: "spans", vr: 40,
-            description: "span lengths [m], left to right, separated by spaces".into(),
+            description: "span lengths [m], left to right, separated by spaces",
             kind: Kind::String { get: |p| format_spans(&p.spans),
                 set: |p, s| { p.spans = parse_spans(s)?; Ok(()) } } },
         Variable { name: "continuous", vr: 41,
-            description: "true: one girder continuous over the piers; false: a chain of simply supported spans".into(),
+            description: "true: one girder continuous over the piers; false: a chain of simply supported spans",
             kind: Kind::Boolean { get: |p| p.continuous, set: |p, b| p.continuous = b } },
         real("approach_length", 42, "m", (0.0, 10000.0),
             "track on firm ground before and after the bridge; at t = 0 the first axle stands at x = -approach_length",
@@ -496,7 +538,7 @@ fn build() -> Vec<Variable> {
         real("lambda_max", 47, "m", (0.0, 10000.0), "longest irregularity wavelength",
             |p| p.lambda_max, |p, x| p.lambda_max = x),
         Variable { name: "lateral_terms", vr: 48,
-            description: "include the seed's lateral terms of eqs 62-63 (alignment, gauge, Kalker f22) in the vertical model".into(),
+            description: "include the seed's lateral terms of eqs 62-63 (alignment, gauge, Kalker f22) in the vertical model",
             kind: Kind::Boolean { get: |p| p.lateral_terms, set: |p, b| p.lateral_terms = b } },
         real("conicity", 49, "1", (0.0, 1.0), "wheel conicity / rail inclination lambda of eq. 62",
             |p| p.conicity, |p, x| p.conicity = x),
@@ -506,75 +548,35 @@ fn build() -> Vec<Variable> {
             |p| p.f22, |p, x| p.f22 = x),
         // --- the input ---
         Variable { name: "acceleration", vr: INPUT_ACCELERATION,
-            description: "longitudinal acceleration of the train (braking < 0); may change between steps".into(),
+            description: "longitudinal acceleration of the train (braking < 0); may change between steps",
             kind: Kind::Real { unit: "m/s2", min: Some(-20.0), max: Some(20.0), access: RealAccess::Input } },
-    ];
-
-    // --- the outputs (downward / compression positive) ---
-    for (k, name) in DECK_W.into_iter().enumerate() {
-        v.push(output(name, 2001 + k as u32, "m",
-            format!("deck deflection at the middle of span {} (0 where there is no span {})", k + 1, k + 1),
-            Box::new(move |o| o.deck_w[k])));
-    }
-    for (k, name) in DECK_A.into_iter().enumerate() {
-        v.push(output(name, 2011 + k as u32, "m/s2",
-            format!("deck acceleration at the middle of span {} (0 where there is no span {})", k + 1, k + 1),
-            Box::new(move |o| o.deck_a[k])));
-    }
-    v.push(output("rail_w_front", 2021, "m",
-        "rail deflection under the first axle (direct track: deck deflection)".into(),
-        Box::new(|o| o.rail_w_front)));
-    v.push(output("rail_a_front", 2022, "m/s2",
-        "rail acceleration under the first axle (direct track: deck acceleration)".into(),
-        Box::new(|o| o.rail_a_front)));
-    v.push(output("car_a", 2023, "m/s2",
-        "car-body vertical acceleration of the first vehicle (car_10dof, sprung_mass)".into(),
-        Box::new(|o| o.car_a)));
-    for (h, name) in CONTACT_FORCE.into_iter().enumerate() {
-        v.push(output(name, 2031 + h as u32, "N",
-            format!("wheel-rail (direct track: wheel-deck) contact force of axle {} of the first vehicle, compression positive", h + 1),
-            Box::new(move |o| o.contact_force[h])));
-    }
-    v.push(output("front_x", 2041, "m", "position of the first axle (x = 0 at the left abutment)".into(),
-        Box::new(|o| o.front_x)));
-    v.push(output("train_speed", 2042, "km/h", "current train speed".into(),
-        Box::new(|o| o.speed * 3.6)));
-    v.push(output("deck_w_max", 2051, "m", "running maximum of |deck deflection| over all deck nodes".into(),
-        Box::new(|o| o.deck_w_max)));
-    v.push(output("deck_a_max", 2052, "m/s2", "running maximum of |deck acceleration| over all deck nodes".into(),
-        Box::new(|o| o.deck_a_max)));
-    v.push(output("rail_w_max", 2053, "m", "running maximum of |rail deflection| over all rail nodes".into(),
-        Box::new(|o| o.rail_w_max)));
-    v.push(output("car_a_max", 2054, "m/s2", "running maximum of |car-body acceleration| of the first vehicle".into(),
-        Box::new(|o| o.car_a_max)));
-    v
-}
-
-const DECK_W: [&str; MAX_SPANS] = [
-    "deck_w[1]",
-    "deck_w[2]",
-    "deck_w[3]",
-    "deck_w[4]",
-    "deck_w[5]",
-    "deck_w[6]",
-    "deck_w[7]",
-    "deck_w[8]",
-];
-const DECK_A: [&str; MAX_SPANS] = [
-    "deck_a[1]",
-    "deck_a[2]",
-    "deck_a[3]",
-    "deck_a[4]",
-    "deck_a[5]",
-    "deck_a[6]",
-    "deck_a[7]",
-    "deck_a[8]",
-];
-const CONTACT_FORCE: [&str; 4] = [
-    "contact_force[1]",
-    "contact_force[2]",
-    "contact_force[3]",
-    "contact_force[4]",
+        // --- the outputs (downward / compression positive) ---
+        deck_w!(1, 0), deck_w!(2, 1), deck_w!(3, 2), deck_w!(4, 3),
+        deck_w!(5, 4), deck_w!(6, 5), deck_w!(7, 6), deck_w!(8, 7),
+        deck_a!(1, 0), deck_a!(2, 1), deck_a!(3, 2), deck_a!(4, 3),
+        deck_a!(5, 4), deck_a!(6, 5), deck_a!(7, 6), deck_a!(8, 7),
+        output("rail_w_front", 2021, "m",
+            "rail deflection under the first axle (direct track: deck deflection)",
+            |o| o.rail_w_front),
+        output("rail_a_front", 2022, "m/s2",
+            "rail acceleration under the first axle (direct track: deck acceleration)",
+            |o| o.rail_a_front),
+        output("car_a", 2023, "m/s2",
+            "car-body vertical acceleration of the first vehicle (car_10dof, sprung_mass)",
+            |o| o.car_a),
+        contact_force!(1, 0), contact_force!(2, 1), contact_force!(3, 2), contact_force!(4, 3),
+        output("front_x", 2041, "m", "position of the first axle (x = 0 at the left abutment)",
+            |o| o.front_x),
+        output("train_speed", 2042, "km/h", "current train speed",
+            |o| o.speed * 3.6),
+        output("deck_w_max", 2051, "m", "running maximum of |deck deflection| over all deck nodes",
+            |o| o.deck_w_max),
+        output("deck_a_max", 2052, "m/s2", "running maximum of |deck acceleration| over all deck nodes",
+            |o| o.deck_a_max),
+        output("rail_w_max", 2053, "m", "running maximum of |rail deflection| over all rail nodes",
+            |o| o.rail_w_max),
+        output("car_a_max", 2054, "m/s2", "running maximum of |car-body acceleration| of the first vehicle",
+            |o| o.car_a_max),
 ];
 
 #[cfg(test)]
@@ -582,9 +584,50 @@ mod tests {
     use super::*;
 
     #[test]
+    fn value_references_increase_so_lookup_can_bisect() {
+        assert!(TABLE.variables.windows(2).all(|w| w[0].vr < w[1].vr));
+        for v in TABLE.variables {
+            assert_eq!(TABLE.get(v.vr).map(|found| found.name), Some(v.name));
+        }
+        assert!(TABLE.get(0).is_none() && TABLE.get(999).is_none());
+    }
+
+    #[test]
+    fn one_deck_output_pair_per_reported_span() {
+        let deck_w = TABLE
+            .outputs()
+            .filter(|v| v.name.starts_with("deck_w["))
+            .count();
+        assert_eq!(deck_w, crate::model::MAX_SPANS);
+        let mut o = Outputs::default();
+        o.deck_w[7] = 1.5;
+        o.deck_a[7] = 2.5;
+        let get = |name| match TABLE.by_name(name).unwrap().kind {
+            Kind::Real {
+                access: RealAccess::Output(f),
+                ..
+            } => f(&o),
+            _ => unreachable!(),
+        };
+        assert_eq!(
+            (get("deck_w[8]"), get("deck_a[8]"), get("deck_w[7]")),
+            (1.5, 2.5, 0.0)
+        );
+    }
+
+    #[test]
+    fn enumeration_descriptions_list_their_items() {
+        for v in TABLE.variables {
+            if let Kind::Enumeration { ty, .. } = v.kind {
+                assert!(v.description.ends_with(&ty.legend()), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
     fn names_are_unique_and_units_declared() {
         let mut names = std::collections::HashSet::new();
-        for v in &TABLE.variables {
+        for v in TABLE.variables {
             assert!(names.insert(v.name), "{} twice", v.name);
             if let Kind::Real { unit, .. } = v.kind {
                 assert!(
@@ -622,7 +665,7 @@ mod tests {
 
     #[test]
     fn start_values_lie_in_the_declared_ranges() {
-        for v in &TABLE.variables {
+        for v in TABLE.variables {
             if let (
                 Kind::Real {
                     min: Some(min),

@@ -244,7 +244,7 @@ pub struct Slave<'a> {
 
 impl<'a> Slave<'a> {
     pub fn new(api: &'a Fmi2) -> Slave<'a> {
-        match Self::with_guid(api, guid()) {
+        match Self::with_guid(api, &guid()) {
             Ok(slave) => slave,
             Err(log) => panic!("fmi2Instantiate failed: {}", log.errors()),
         }
