@@ -1,18 +1,34 @@
-//! Runs one crossing with default parameters (optionally `speed` [km/h] as argument) and prints
-//! the peaks: a quick look at the model without any FMI.
+//! Runs one crossing and prints the peaks: a quick look at the model without any FMI.
+//! Arguments: `name=value` for speed, roughness (1..3), seed, dt, l_re, convective_terms,
+//! lateral_terms (true/false).
 
 use railbridge_fmu::model::{Parameters, System};
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut p = Parameters::default();
-    if let Some(v) = std::env::args().nth(1) {
-        p.speed = v.parse()?;
+    let mut stop = None;
+    for arg in std::env::args().skip(1) {
+        let (name, value) = arg.split_once('=').ok_or("arguments are name=value")?;
+        match name {
+            "speed" => p.speed = value.parse()?,
+            "roughness" => {
+                p.roughness = railbridge_fmu::model::Roughness::from_index(value.parse()?)
+                    .ok_or("roughness is 1, 2 or 3")?
+            }
+            "seed" => p.seed = value.parse()?,
+            "dt" => p.dt = value.parse()?,
+            "l_re" => p.l_re = value.parse()?,
+            "convective_terms" => p.convective_terms = value.parse()?,
+            "lateral_terms" => p.lateral_terms = value.parse()?,
+            "stop" => stop = Some(value.parse::<f64>()?),
+            _ => return Err(format!("unknown parameter {name}").into()),
+        }
     }
     let t0 = Instant::now();
     let mut sys = System::new(p.clone())?;
     let build = t0.elapsed().as_secs_f64();
-    let stop = p.crossing_time();
+    let stop = stop.unwrap_or(p.crossing_time());
     let t1 = Instant::now();
     let mut peak_mid = 0.0f64;
     let mut k = 0;

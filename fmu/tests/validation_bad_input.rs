@@ -55,7 +55,7 @@ fn cases() -> Vec<(Mutation, &'static str, &'static str)> {
         (|p| p.dt = f64::NAN, "dt", "NaN"),
         (|p| p.speed = -1.0, "speed", "-1"),
         (|p| p.speed = f64::NAN, "speed", "NaN"),
-        (|p| p.approach_length = -5.0, "approach_length", "-5"),
+        (|p| p.approach_length = -1000.0, "approach_length", "-1000"),
         (|p| p.n_vehicles = 0, "n_vehicles", "0"),
         (|p| p.newmark_gamma = 0.3, "newmark_gamma", "0.3"),
         (|p| p.newmark_beta = 0.1, "newmark_beta", "0.1"),

@@ -64,8 +64,7 @@ fn stands_still(p: Parameters) -> Outputs {
 }
 
 /// Ballasted track: the train stands on the approach with its first axle over the abutment
-/// (approach_length = 0; the parameter contract keeps the ballasted train off the bridge at
-/// t = 0).
+/// (approach_length = 0).
 #[test]
 fn train_standing_at_the_abutment_on_ballasted_track() {
     let p = Parameters {
@@ -76,6 +75,25 @@ fn train_standing_at_the_abutment_on_ballasted_track() {
         ..Parameters::default()
     };
     stands_still(p);
+}
+
+/// Ballasted track, the whole car on the first span (negative approach_length: the first axle
+/// stands at x = 20 m); the deck carries it through rail, fasteners, sleepers and ballast.
+#[test]
+fn train_standing_on_the_bridge_on_ballasted_track() {
+    let p = Parameters {
+        speed: 0.0,
+        approach_length: -20.0,
+        spans: vec![25.8, 25.8],
+        l_be: 2.58,
+        ..Parameters::default()
+    };
+    let start = stands_still(p);
+    assert!(
+        start.deck_w[0] > 1e-4,
+        "the car must load span 1: {:?}",
+        start.deck_w
+    );
 }
 
 /// Direct track: with a negative approach_length the first axle stands at x = 20 m, the whole

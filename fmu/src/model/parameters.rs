@@ -132,7 +132,9 @@ pub struct Parameters {
     /// Span lengths [m], left to right.
     pub spans: Vec<f64>,
     pub continuous: bool,
-    /// Track on firm ground before and after the bridge [m].
+    /// Track on firm ground before and after the bridge [m]; the first axle starts at
+    /// x = −approach_length. A negative value starts the train on the bridge (the firm-ground
+    /// approaches are then only as long as the train).
     pub approach_length: f64,
     // --- integration ---
     pub dt: f64,
@@ -378,7 +380,6 @@ impl Parameters {
             positive("l_sp", self.l_sp)?;
             positive("k_sb_ground", self.k_sb_ground())?;
             non_negative("c_sb_ground", self.c_sb_ground())?;
-            non_negative("approach_length", self.approach_length)?;
             let ratio = self.l_be / self.l_re;
             if ratio < 1.0 - 1e-9 || (ratio - ratio.round()).abs() > 1e-6 * ratio {
                 return Err(invalid(
@@ -387,13 +388,27 @@ impl Parameters {
                     "with the ballasted track l_be must be an integer multiple of l_re",
                 ));
             }
-            let track = bridge + 2.0 * self.approach_length + 2.0 * train;
+            let track = bridge + 2.0 * self.ground_approach() + 2.0 * train;
             if track / self.l_re > 200_000.0 {
                 return Err(invalid("l_re", self.l_re, "more than 200000 rail elements"));
             }
             if self.l_sp < self.l_re * (1.0 - 1e-9) {
                 return Err(invalid("l_sp", self.l_sp, "must be >= l_re"));
             }
+        }
+        if !self.approach_length.is_finite() || self.approach_length < -bridge {
+            return Err(invalid(
+                "approach_length",
+                self.approach_length,
+                "must be finite and >= -(bridge length): the train starts at x = -approach_length",
+            ));
+        }
+        if self.approach_length > 1.0e5 {
+            return Err(invalid(
+                "approach_length",
+                self.approach_length,
+                "must be <= 100 km",
+            ));
         }
         positive("dt", self.dt)?;
         if !(self.newmark_gamma.is_finite() && self.newmark_gamma >= 0.5) {
@@ -449,10 +464,18 @@ impl Parameters {
         self.spans.iter().sum()
     }
 
+    /// Length of the firm-ground approaches beyond the train's own length [m].
+    pub fn ground_approach(&self) -> f64 {
+        self.approach_length.max(0.0)
+    }
+
     /// Time at which the last axle of the train leaves the far approach at constant speed [s]:
     /// the natural stop time of a crossing. Infinite at speed 0.
     pub fn crossing_time(&self) -> f64 {
-        let distance = 2.0 * self.approach_length + self.bridge_length() + self.train_length();
+        let distance = self.approach_length
+            + self.bridge_length()
+            + self.ground_approach()
+            + self.train_length();
         distance / self.speed_si()
     }
 }

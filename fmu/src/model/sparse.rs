@@ -67,7 +67,7 @@ impl Assembly {
     pub fn to_csr(&self) -> Csr {
         let n = self.n;
         let mut sorted = self.entries.clone();
-        sorted.sort_by_key(|e| (e.0, e.1));
+        sorted.sort_unstable_by_key(|e| (e.0, e.1));
         let mut row_ptr = vec![0usize; n + 1];
         let mut col = Vec::with_capacity(sorted.len());
         let mut val: Vec<f64> = Vec::with_capacity(sorted.len());
@@ -190,13 +190,91 @@ impl CsrPair {
     }
 }
 
-/// The sparse LLᵀ factor of a symmetric positive definite matrix, with its work space, so a
-/// solve allocates nothing.
+/// The sparse LLᵀ factor of a symmetric positive definite matrix, so a solve allocates
+/// nothing. faer orders (AMD) and factors; the solve runs on a compact copy of L (u32 indices,
+/// diagonal first in each column): ~4x fewer instructions than faer's generic multi-column
+/// sparse triangular solve on these very sparse factors (counted with callgrind).
 pub struct Cholesky {
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
     work: MemBuffer,
     n: usize,
+    compact: Option<CompactFactor>,
+}
+
+/// L in compressed columns with the diagonal first, and the fill-reducing permutation.
+struct CompactFactor {
+    col_ptr: Vec<u32>,
+    row_idx: Vec<u32>,
+    val: Vec<f64>,
+    perm: Vec<u32>,
+    scratch: Vec<f64>,
+}
+
+impl CompactFactor {
+    fn from_faer(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Option<CompactFactor> {
+        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+        let SymbolicCholeskyRaw::Simplicial(simplicial) = symbolic.raw() else {
+            return None;
+        };
+        let n = symbolic.nrows();
+        let (cp, ri) = (simplicial.col_ptr(), simplicial.row_idx());
+        if n >= u32::MAX as usize || ri.len() >= u32::MAX as usize || values.len() != ri.len() {
+            return None;
+        }
+        for j in 0..n {
+            if cp[j] >= cp[j + 1] || ri[cp[j]] != j {
+                return None; // the diagonal must lead its column
+            }
+        }
+        // `solve` indexes without bounds checks: every index must be in range.
+        if cp.len() != n + 1 || cp[n] != ri.len() || ri.iter().any(|&r| r >= n) {
+            return None;
+        }
+        let perm: Vec<u32> = match symbolic.perm() {
+            Some(p) => p.arrays().0.iter().map(|&i| i as u32).collect(),
+            None => (0..n as u32).collect(),
+        };
+        Some(CompactFactor {
+            col_ptr: cp.iter().map(|&i| i as u32).collect(),
+            row_idx: ri.iter().map(|&i| i as u32).collect(),
+            val: values.to_vec(),
+            perm,
+            scratch: vec![0.0; n],
+        })
+    }
+
+    /// b ← A⁻¹ b with A = Pᵀ L Lᵀ P.
+    fn solve(&mut self, b: &mut [f64]) {
+        let y = &mut self.scratch;
+        for (yi, &p) in y.iter_mut().zip(&self.perm) {
+            *yi = b[p as usize];
+        }
+        let n = y.len();
+        for j in 0..n {
+            // L y = P b, column by column
+            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+            let yj = y[j] / self.val[s];
+            y[j] = yj;
+            for (&r, &l) in self.row_idx[s + 1..e].iter().zip(&self.val[s + 1..e]) {
+                // SAFETY: `from_faer` checked every row index < n = y.len().
+                unsafe { *y.get_unchecked_mut(r as usize) -= l * yj };
+            }
+        }
+        for j in (0..n).rev() {
+            // Lᵀ x = y, row by row of Lᵀ
+            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+            let mut acc = y[j];
+            for (&r, &l) in self.row_idx[s + 1..e].iter().zip(&self.val[s + 1..e]) {
+                // SAFETY: `from_faer` checked every row index < n = y.len().
+                acc -= l * unsafe { *y.get_unchecked(r as usize) };
+            }
+            y[j] = acc / self.val[s];
+        }
+        for (yi, &p) in y.iter().zip(&self.perm) {
+            b[p as usize] = *yi;
+        }
+    }
 }
 
 impl Cholesky {
@@ -241,17 +319,28 @@ impl Cholesky {
                 Default::default(),
             )
             .map_err(|e| format!("matrix is not positive definite ({e:?})"))?;
+        let compact = CompactFactor::from_faer(&symbolic, &values);
         Ok(Cholesky {
             symbolic,
             values,
             work,
             n,
+            compact,
         })
     }
 
     /// Overwrites `b` with A⁻¹ b.
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
         debug_assert_eq!(b.len(), self.n);
+        if let Some(compact) = &mut self.compact {
+            compact.solve(b);
+        } else {
+            self.solve_with_faer(b);
+        }
+    }
+
+    /// faer's own solve: the fallback, and the reference the compact solve is tested against.
+    pub fn solve_with_faer(&mut self, b: &mut [f64]) {
         let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
         LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
@@ -289,9 +378,13 @@ mod tests {
         let mut b = vec![0.0; n];
         csr.mul_add(&x, &mut b);
         let mut chol = Cholesky::new(&csr).unwrap();
+        assert!(chol.compact.is_some());
+        let mut b_faer = b.clone();
         chol.solve_in_place(&mut b);
+        chol.solve_with_faer(&mut b_faer);
         for i in 0..n {
             assert!((b[i] - x[i]).abs() < 1e-12);
+            assert!((b[i] - b_faer[i]).abs() < 1e-13);
         }
     }
 

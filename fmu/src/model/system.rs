@@ -392,8 +392,8 @@ impl System {
         let numerical = BuildError::Numerical;
         let deck = Deck::new(&p.spans, p.l_be, p.continuous, p.e_b * p.i_be, p.m_be, 0);
         let bridge = deck.length();
-        let reach_back = p.approach_length + p.train_length() + TRACK_MARGIN;
-        let reach_ahead = bridge + p.approach_length + p.train_length() + TRACK_MARGIN;
+        let reach_back = p.ground_approach() + p.train_length() + TRACK_MARGIN;
+        let reach_ahead = bridge + p.ground_approach() + p.train_length() + TRACK_MARGIN;
         let track = match p.track_model {
             TrackModel::Ballasted => {
                 Some(Track::new(p, &deck, -reach_back, reach_ahead, deck.n_dofs))
