@@ -1,0 +1,15 @@
+//! The Wouri case study (`scripts/wouri`): the TrainTrackBridge FMU driven by the railbridge
+//! master over speeds, roughness classes, irregularity samples and two bridges, then the
+//! tables, plots and `report.md` a bridge engineer reads.
+//!
+//! [`plan`] says what to run, [`execute`] runs it through the master with one progress bar,
+//! [`stats`] summarises the samples, [`outputs`] writes the CSV files and plots, [`report`]
+//! writes `report.md`. [`params_table`] generates the README's parameter table from the
+//! model description.
+
+pub mod execute;
+pub mod outputs;
+pub mod params_table;
+pub mod plan;
+pub mod report;
+pub mod stats;

@@ -1,0 +1,252 @@
+//! `wouri-study`: the Wouri case study through the FMU and the railbridge master, written to
+//! one output directory (`scripts/wouri` builds the FMU and calls this).
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use clap::Parser;
+use railbridge::Fmu;
+use railbridge_fmu::model::{GRAVITY, Parameters, System, parse_spans};
+use wouri_study::execute::execute;
+use wouri_study::outputs;
+use wouri_study::plan::{self, BRIDGES, Geometry, Purpose, Scope};
+use wouri_study::report::{self, Car, Inputs};
+use wouri_study::stats::Pick;
+
+#[derive(Parser)]
+#[command(about = "The Wouri case study: speeds, roughness, seeds and two bridges through the FMU")]
+struct Cli {
+    /// The TrainTrackBridge FMU.
+    #[arg(long, default_value = "target/fmu/TrainTrackBridge.fmu")]
+    fmu: PathBuf,
+    /// Output directory, emptied first.
+    #[arg(long, default_value = "out/wouri")]
+    out: PathBuf,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Only these speeds [km/h] (quick trials; the report says the plan was reduced).
+    #[arg(long, value_delimiter = ',')]
+    speeds: Option<Vec<f64>>,
+    /// Only these irregularity seeds (quick trials).
+    #[arg(long, value_delimiter = ',')]
+    seeds: Option<Vec<i32>>,
+    /// Do not run: rewrite the tables, plots and report from the runs already in the output
+    /// directory (its runs.csv, history CSVs and timing.csv).
+    #[arg(long)]
+    report_only: bool,
+}
+
+/// The study's timing, kept beside the runs so that a rewritten report keeps it.
+struct Timing {
+    jobs: usize,
+    runs_wall: Duration,
+    total_wall: Duration,
+}
+
+impl Timing {
+    const FILE: &str = "timing.csv";
+    const HEADER: &str = "jobs,runs_wall_s,total_wall_s";
+
+    fn write(&self, dir: &Path) -> anyhow::Result<()> {
+        let text = format!(
+            "{}\n{},{},{}\n",
+            Self::HEADER,
+            self.jobs,
+            self.runs_wall.as_secs_f64(),
+            self.total_wall.as_secs_f64()
+        );
+        std::fs::write(dir.join(Self::FILE), text).context("cannot write timing.csv")
+    }
+
+    fn read(dir: &Path) -> anyhow::Result<Timing> {
+        let path = dir.join(Self::FILE);
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let values: Vec<&str> = text.lines().nth(1).unwrap_or("").split(',').collect();
+        let [jobs, runs, total] = values.as_slice() else {
+            bail!("{}: expected {}", path.display(), Self::HEADER);
+        };
+        let seconds = |s: &str| -> anyhow::Result<Duration> {
+            Ok(Duration::from_secs_f64(s.trim().parse()?))
+        };
+        Ok(Timing {
+            jobs: jobs.trim().parse()?,
+            runs_wall: seconds(runs)?,
+            total_wall: seconds(total)?,
+        })
+    }
+}
+
+/// First deck frequencies of a bridge [Hz], from the physics crate's own eigenproblem.
+fn deck_frequencies(spans: &str) -> anyhow::Result<Vec<f64>> {
+    let params = Parameters {
+        spans: parse_spans(spans)?,
+        continuous: true,
+        ..Parameters::default()
+    };
+    Ok(System::new(params)?.deck_frequencies().to_vec())
+}
+
+fn start_real(md: &railbridge::ModelDescription, name: &str) -> anyhow::Result<f64> {
+    md.variable(name)
+        .and_then(|v| v.start_text())
+        .and_then(|t| t.parse().ok())
+        .with_context(|| format!("the FMU has no Real start value for {name}"))
+}
+
+fn main() -> anyhow::Result<()> {
+    let started = Instant::now();
+    let cli = Cli::parse();
+    let jobs = cli.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    let mut scope = Scope::default();
+    if let Some(speeds) = cli.speeds {
+        scope.speeds = speeds;
+    }
+    if let Some(seeds) = cli.seeds {
+        scope.seeds = seeds;
+    }
+    if scope.speeds.is_empty() || scope.seeds.is_empty() {
+        bail!("--speeds and --seeds need at least one value");
+    }
+
+    let fmu = Fmu::open(&cli.fmu).with_context(|| format!("cannot open {}", cli.fmu.display()))?;
+    let md = fmu.description();
+    let geometry = Geometry::from_description(md)?;
+    let weight =
+        (start_real(md, "m_c")? + 2.0 * start_real(md, "m_b")? + 4.0 * start_real(md, "m_w")?)
+            * GRAVITY;
+    let e_b = start_real(md, "E_b")?;
+    let car = Car {
+        weight,
+        ei_deck: e_b * start_real(md, "I_be")?,
+        e_b,
+    };
+    let frequencies = [
+        deck_frequencies(BRIDGES[0].spans)?,
+        deck_frequencies(BRIDGES[1].spans)?,
+    ];
+
+    let (outcomes, failures, timing) = if cli.report_only {
+        let outcomes = outputs::read_runs(&cli.out)?;
+        let failures = std::fs::read_to_string(cli.out.join("failures.txt"))
+            .unwrap_or_default()
+            .lines()
+            .map(String::from)
+            .collect();
+        // The scope is what was run.
+        let sweep = || outcomes.iter().filter(|o| o.run.purpose == Purpose::Sweep);
+        let mut speeds: Vec<f64> = sweep().map(|o| o.run.speed).collect();
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup();
+        let mut seeds: Vec<i32> = sweep()
+            .filter(|o| o.run.roughness.is_random())
+            .map(|o| o.run.seed)
+            .collect();
+        seeds.sort_unstable();
+        seeds.dedup();
+        scope = Scope { speeds, seeds };
+        (outcomes, failures, Timing::read(&cli.out)?)
+    } else {
+        if cli.out.exists() {
+            std::fs::remove_dir_all(&cli.out)
+                .with_context(|| format!("cannot empty {}", cli.out.display()))?;
+        }
+        std::fs::create_dir_all(&cli.out)
+            .with_context(|| format!("cannot create {}", cli.out.display()))?;
+        let period = |b: usize| 1.0 / frequencies[b].first().copied().unwrap_or(f64::NAN);
+        let periods = [period(0), period(1)];
+        if !periods.iter().all(|p| p.is_finite() && *p > 0.0) {
+            bail!("the deck's fundamental frequency is not a positive number: {frequencies:?}");
+        }
+        let runs = plan::plan(&geometry, &scope, periods);
+        let steps: u64 = runs.iter().map(|r| r.newmark_steps()).sum();
+        eprintln!(
+            "wouri: {} runs, {:.2} million Newmark steps, {jobs} workers{}",
+            runs.len(),
+            steps as f64 / 1e6,
+            if scope.is_full() {
+                ""
+            } else {
+                " (reduced plan)"
+            }
+        );
+        let runs_started = Instant::now();
+        let (outcomes, failures) = execute(&fmu, &runs, jobs)?;
+        let runs_wall = runs_started.elapsed();
+        eprintln!("wouri: runs done in {:.1} s", runs_wall.as_secs_f64());
+        for failure in &failures {
+            eprintln!("wouri: failed: {failure}");
+        }
+        std::fs::write(cli.out.join("failures.txt"), failures.join("\n"))?;
+        outputs::write_runs(&cli.out, &outcomes)?;
+        let timing = Timing {
+            jobs,
+            runs_wall,
+            total_wall: Duration::ZERO,
+        };
+        (outcomes, failures, timing)
+    };
+
+    outputs::write_envelope_table(&cli.out, &outcomes, &scope.speeds)?;
+    let envelopes: [(&str, Pick); 4] = [
+        ("deck_w_max_vs_speed", |c| c.deck_w.mean * 1e3),
+        ("rail_w_max_vs_speed", |c| c.rail_w.mean * 1e3),
+        ("deck_a_max_vs_speed", |c| c.deck_a.mean),
+        ("car_a_max_vs_speed", |c| c.car_a.mean),
+    ];
+    for (stem, pick) in envelopes {
+        outputs::write_envelope_vs_speed(&cli.out, &outcomes, &scope.speeds, stem, pick)?;
+    }
+    for outcome in &outcomes {
+        outputs::write_history(&cli.out, outcome)?;
+    }
+
+    let timing = if cli.report_only {
+        timing
+    } else {
+        let timing = Timing {
+            total_wall: started.elapsed(),
+            ..timing
+        };
+        timing.write(&cli.out)?;
+        timing
+    };
+    let total_wall = timing.total_wall;
+    let runs_wall = timing.runs_wall;
+    let jobs = timing.jobs;
+    let text = report::write(&Inputs {
+        outcomes: &outcomes,
+        failures: &failures,
+        frequencies: &frequencies,
+        geometry,
+        car,
+        scope: &scope,
+        jobs,
+        runs_wall,
+        total_wall,
+    });
+    let report_path = cli.out.join("report.md");
+    std::fs::write(&report_path, text)
+        .with_context(|| format!("cannot write {}", report_path.display()))?;
+    eprintln!(
+        "wouri: study {}done in {:.1} s ({:.1} min); report: {}",
+        if cli.report_only {
+            "(as recorded) "
+        } else {
+            ""
+        },
+        total_wall.as_secs_f64(),
+        total_wall.as_secs_f64() / 60.0,
+        report_path.display()
+    );
+    if !failures.is_empty() {
+        bail!("{} runs failed (listed in the report)", failures.len());
+    }
+    Ok(())
+}
