@@ -79,7 +79,9 @@ pub fn execute(
             .enumerate()
             .par_bridge()
             .map(|(index, run)| {
-                let outcome = run_one(fmu, run).with_context(|| run.label());
+                // The master's errors carry their causes in their own text.
+                let outcome =
+                    run_one(fmu, run).map_err(|e| anyhow::anyhow!("{}: {e}", run.label()));
                 bar.inc(run.newmark_steps());
                 let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 bar.set_message(message(n));
@@ -96,10 +98,26 @@ pub fn execute(
     for (_, result) in ordered {
         match result {
             Ok(outcome) => outcomes.push(outcome),
-            Err(error) => failures.push(format!("{error:#}")),
+            Err(error) => failures.push(error.to_string()),
         }
     }
     Ok((outcomes, failures))
+}
+
+/// One communication step with the FMU's defaults: fails fast, with the FMU's own words, when
+/// the FMU cannot run at all (rather than once per run).
+pub fn smoke_test(fmu: &Arc<Fmu>) -> anyhow::Result<()> {
+    let options = SimulationOptions {
+        start_time: Some(0.0),
+        stop_time: Some(0.01),
+        step: Some(0.01),
+        outputs: Some(ENVELOPES.iter().map(|s| s.to_string()).collect()),
+        recording: Recording::Final,
+        ..Default::default()
+    };
+    simulate(fmu, &options)
+        .map(|_| ())
+        .map_err(|e| anyhow::anyhow!("the FMU cannot run one step with its defaults: {e}"))
 }
 
 fn run_one(fmu: &Arc<Fmu>, run: &Run) -> anyhow::Result<Outcome> {

@@ -8,7 +8,7 @@ use anyhow::{Context, bail};
 use clap::Parser;
 use railbridge::Fmu;
 use railbridge_fmu::model::{GRAVITY, Parameters, System, parse_spans};
-use wouri_study::execute::execute;
+use wouri_study::execute::{execute, smoke_test};
 use wouri_study::outputs;
 use wouri_study::plan::{self, BRIDGES, Geometry, Purpose, Scope};
 use wouri_study::report::{self, Car, Inputs};
@@ -164,6 +164,7 @@ fn main() -> anyhow::Result<()> {
         if !periods.iter().all(|p| p.is_finite() && *p > 0.0) {
             bail!("the deck's fundamental frequency is not a positive number: {frequencies:?}");
         }
+        smoke_test(&fmu)?;
         let runs = plan::plan(&geometry, &scope, periods);
         let steps: u64 = runs.iter().map(|r| r.newmark_steps()).sum();
         eprintln!(

@@ -134,6 +134,18 @@ mod tests {
     }
 
     #[test]
+    fn the_readme_table_is_current() {
+        let xml = include_bytes!("../../modelDescription/modelDescription.xml");
+        let md = ModelDescription::parse(xml).unwrap();
+        let readme = include_str!("../../README.md");
+        let updated = splice(readme, &table(&md)).unwrap();
+        assert!(
+            updated == readme,
+            "README.md's parameter table is out of date: run `cargo run -p wouri-study --bin readme-params`"
+        );
+    }
+
+    #[test]
     fn the_committed_description_gives_a_row_per_parameter() {
         let xml = include_bytes!("../../modelDescription/modelDescription.xml");
         let md = ModelDescription::parse(xml).unwrap();
