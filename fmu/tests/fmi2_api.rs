@@ -635,3 +635,24 @@ fn the_input_acceleration_changes_the_train_speed() {
         "{speed} vs {expected} km/h"
     );
 }
+
+#[test]
+fn outputs_do_not_depend_on_when_they_are_read() {
+    let api = Fmi2::linked();
+    let (a, b) = (initialized(&api), initialized(&api));
+    a.run(0.0, 0.01, 10);
+    b.run(0.0, 0.01, 10);
+    let _ = a.outputs(); // a reads before the input changes, b does not
+    assert_eq!(a.set_real("acceleration", -2.0), fmi2OK);
+    assert_eq!(b.set_real("acceleration", -2.0), fmi2OK);
+    assert_eq!(bits(&[a.outputs()]), bits(&[b.outputs()]));
+    let state = a.get_state();
+    let next = a.run(0.1, 0.01, 5);
+    assert_eq!(a.set_state(state), fmi2OK);
+    assert_eq!(
+        bits(&[a.outputs()]),
+        bits(&[b.outputs()]),
+        "right after a restore"
+    );
+    assert_eq!(bits(&a.run(0.1, 0.01, 5)), bits(&next));
+}

@@ -32,8 +32,9 @@ pub struct Instance {
     /// Built on fmi2ExitInitializationMode, or earlier when an output is read in
     /// Initialization Mode; dropped whenever a parameter changes before that.
     system: Option<System>,
-    /// The model's outputs at `time` (computed once per step, read many times).
-    outputs: Outputs,
+    /// Memo of `system.outputs()`, a pure function of the model's state: filled on the first
+    /// read, emptied by every change of that state (step, input, restore, rebuild).
+    outputs: Option<Outputs>,
     /// Backing store of the strings the last fmi2GetString handed out.
     strings: Vec<CString>,
     /// Addresses of the FMU states (boxed [`Snapshot`]s) this instance handed out and still owns.
@@ -52,7 +53,7 @@ impl Instance {
             stop_time: None,
             time: 0.0,
             system: None,
-            outputs: Outputs::default(),
+            outputs: None,
             strings: Vec::new(),
             fmu_states: HashSet::new(),
         }
@@ -144,7 +145,7 @@ impl Instance {
         self.stop_time = None;
         self.time = 0.0;
         self.system = None;
-        self.outputs = Outputs::default();
+        self.outputs = None;
         self.strings.clear();
         Ok(())
     }
@@ -155,7 +156,7 @@ impl Instance {
         }
         let mut system = System::new(self.parameters.clone())?;
         system.set_acceleration(self.acceleration);
-        self.outputs = system.outputs();
+        self.outputs = None;
         if self.logger.is_enabled(Category::Model) {
             let f: Vec<String> = system
                 .deck_frequencies()
@@ -206,7 +207,7 @@ impl Instance {
         };
         system.advance_to(target - self.start_time)?;
         self.time = target;
-        self.outputs = system.outputs();
+        self.outputs = None;
         Ok(())
     }
 
@@ -241,7 +242,10 @@ impl Instance {
             }
             self.build_system()?;
         }
-        Ok(&self.outputs)
+        let Some(system) = self.system.as_ref() else {
+            unreachable!("built above")
+        };
+        Ok(self.outputs.get_or_insert_with(|| system.outputs()))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
@@ -345,6 +349,7 @@ impl Instance {
                     self.acceleration = x;
                     if let Some(system) = self.system.as_mut() {
                         system.set_acceleration(x);
+                        self.outputs = None; // a pure function of the model's state
                     }
                 }
                 RealAccess::Output(_) => unreachable!("checked settable"),
@@ -442,7 +447,6 @@ impl Instance {
                 };
                 system.restore(state)?;
                 system.set_acceleration(snapshot.acceleration);
-                self.outputs = system.outputs();
             }
         }
         self.parameters = snapshot.parameters.clone();
@@ -451,9 +455,7 @@ impl Instance {
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.time = snapshot.time;
-        if self.system.is_none() {
-            self.outputs = Outputs::default();
-        }
+        self.outputs = None;
         Ok(())
     }
 }

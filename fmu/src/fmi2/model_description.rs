@@ -198,9 +198,9 @@ fn render(x: &mut impl Write, guid: &str) -> fmt::Result {
     }
     let _ = x.write_str("  </ModelVariables>\n");
 
-    // Outputs depend on the input only through the dynamics, never directly at a communication
-    // point: no direct feedthrough (empty dependencies). At initialization they depend on the
-    // parameters (dependencies omitted = on all knowns).
+    // The dependencies attributes are omitted: each output may depend on the one known, the
+    // input `acceleration` (the contact forces see the train's current acceleration), and at
+    // initialization on all parameters.
     let _ = x.write_str("  <ModelStructure>\n    <Outputs>\n");
     for (i, _) in TABLE
         .variables
@@ -208,7 +208,7 @@ fn render(x: &mut impl Write, guid: &str) -> fmt::Result {
         .enumerate()
         .filter(|(_, v)| v.causality() == Causality::Output)
     {
-        let _ = writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, i + 1);
+        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
     }
     let _ = x.write_str("    </Outputs>\n    <InitialUnknowns>\n");
     for (i, _) in TABLE
@@ -243,7 +243,6 @@ mod tests {
     #[test]
     fn every_output_is_in_model_structure() {
         let n = TABLE.outputs().count();
-        assert_eq!(xml().matches(r#"dependencies="""#).count(), n);
         assert_eq!(xml().matches("<Unknown ").count(), 2 * n);
     }
 }
