@@ -21,13 +21,51 @@ pub fn repository_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// `target/fmu/TrainTrackBridge.fmu`, freshly packaged by `scripts/build-fmu` (once per test
-/// binary; cargo makes it a no-op when nothing changed). `RAILBRIDGE_FMU` overrides.
+/// Newest modification time of the files the FMU is made from.
+fn newest_source() -> std::time::SystemTime {
+    fn walk(path: &Path, newest: &mut std::time::SystemTime) {
+        let Ok(meta) = std::fs::metadata(path) else {
+            return;
+        };
+        if meta.is_dir() {
+            for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
+                walk(&entry.path(), newest);
+            }
+        } else if let Ok(modified) = meta.modified() {
+            *newest = (*newest).max(modified);
+        }
+    }
+    let root = repository_root();
+    let mut newest = std::time::SystemTime::UNIX_EPOCH;
+    for part in [
+        "fmu/src",
+        "fmu/build.rs",
+        "fmu/Cargo.toml",
+        "Cargo.lock",
+        "modelDescription",
+        "scripts/build-fmu",
+    ] {
+        walk(&root.join(part), &mut newest);
+    }
+    newest
+}
+
+/// `target/fmu/TrainTrackBridge.fmu`, packaged by `scripts/build-fmu` when it is missing or
+/// older than its sources (checked once per test binary; rebuilding only when needed keeps
+/// `cargo test` and `cargo build` from taking turns recompiling the library). `RAILBRIDGE_FMU`
+/// overrides.
 pub fn packaged_fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
         if let Some(path) = std::env::var_os("RAILBRIDGE_FMU") {
             return PathBuf::from(path);
+        }
+        let existing = repository_root().join("target/fmu/TrainTrackBridge.fmu");
+        let fresh = std::fs::metadata(&existing)
+            .and_then(|m| m.modified())
+            .is_ok_and(|built| built > newest_source());
+        if fresh && std::env::var_os("CARGO_TARGET_DIR").is_none() {
+            return existing;
         }
         let output = Command::new(repository_root().join("scripts/build-fmu"))
             .current_dir(repository_root())
