@@ -221,7 +221,7 @@ fn main() -> anyhow::Result<()> {
     let total_wall = timing.total_wall;
     let runs_wall = timing.runs_wall;
     let jobs = timing.jobs;
-    let text = report::write(&Inputs {
+    let inputs = Inputs {
         outcomes: &outcomes,
         failures: &failures,
         frequencies: &frequencies,
@@ -231,7 +231,12 @@ fn main() -> anyhow::Result<()> {
         jobs,
         runs_wall,
         total_wall,
-    });
+    };
+    let text = report::write(&inputs);
+    std::fs::write(
+        cli.out.join("headline.md"),
+        report::headline(&inputs, "docs/wouri-envelope.png"),
+    )?;
     let report_path = cli.out.join("report.md");
     std::fs::write(&report_path, text)
         .with_context(|| format!("cannot write {}", report_path.display()))?;

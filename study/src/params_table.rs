@@ -95,22 +95,26 @@ pub fn table(md: &ModelDescription) -> String {
 
 /// `readme` with the text between the markers (markers included) replaced by `table`.
 pub fn splice(readme: &str, table: &str) -> anyhow::Result<String> {
-    let begin = readme
-        .find(BEGIN)
-        .with_context(|| format!("README has no {BEGIN}"))?;
-    let end = readme
-        .find(END)
-        .with_context(|| format!("README has no {END}"))?;
-    if end < begin {
-        bail!("README's {END} comes before {BEGIN}");
-    }
-    Ok(format!(
-        "{}{}{}",
-        &readme[..begin],
-        table,
-        &readme[end + END.len()..]
-    ))
+    splice_between(readme, BEGIN, END, table)
 }
+
+/// `text` with everything from `begin` to `end` (both included) replaced by `block`.
+pub fn splice_between(text: &str, begin: &str, end: &str, block: &str) -> anyhow::Result<String> {
+    let b = text
+        .find(begin)
+        .with_context(|| format!("README has no {begin}"))?;
+    let e = text
+        .find(end)
+        .with_context(|| format!("README has no {end}"))?;
+    if e < b {
+        bail!("README's {end} comes before {begin}");
+    }
+    Ok(format!("{}{}{}", &text[..b], block, &text[e + end.len()..]))
+}
+
+/// Markers of the README's Wouri headline block (from `scripts/wouri`'s `headline.md`).
+pub const WOURI_BEGIN: &str = "<!-- wouri:begin -->";
+pub const WOURI_END: &str = "<!-- wouri:end -->";
 
 #[cfg(test)]
 mod tests {

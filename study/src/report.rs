@@ -71,6 +71,24 @@ fn alpha(speed_kmh: f64, f1: f64, span: f64) -> f64 {
 /// A row of the checks table: name, limit, which envelope, display scale, unit.
 type Check = (&'static str, f64, fn(&Case) -> Summary, f64, &'static str);
 
+/// The checks of one bridge at one speed.
+struct Assessment {
+    w: f64,
+    w_class: Roughness,
+    limit_w: f64,
+    /// deck_w_max of the long-window smooth run, where there is one.
+    long: Option<f64>,
+    spans_failing: Vec<usize>,
+    deflection_ok: bool,
+    a: f64,
+    a_class: Roughness,
+    acceleration_ok: bool,
+    c: f64,
+    c_class: Roughness,
+    comfort: &'static str,
+    fit: bool,
+}
+
 struct Report<'a> {
     inputs: &'a Inputs<'a>,
     text: String,
@@ -776,87 +794,109 @@ impl Report<'_> {
             .collect()
     }
 
+    /// The checks at `speed` for one bridge, worst sample of every roughness class.
+    fn assess(&self, bridge: &Bridge, speed: f64) -> Assessment {
+        let outcomes = self.inputs.outcomes;
+        let (w, w_class) = self.worst(bridge, speed, |c| c.deck_w);
+        let (a, a_class) = self.worst(bridge, speed, |c| c.deck_a);
+        let (c, c_class) = self.worst(bridge, speed, |c| c.car_a);
+        let limit_w = bridge.main_span() / 500.0;
+        let long = outcomes
+            .iter()
+            .find(|o| {
+                o.run.purpose == Purpose::LongWindow
+                    && o.run.bridge.key == bridge.key
+                    && o.run.speed == speed
+            })
+            .map(|o| o.envelope.deck_w_max);
+        let spans_failing: Vec<usize> = outcomes
+            .iter()
+            .find(|o| {
+                o.run.purpose == Purpose::History
+                    && o.run.bridge.key == bridge.key
+                    && o.run.speed == speed
+            })
+            .map(|h| {
+                bridge
+                    .span_lengths()
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, l)| {
+                        peak(h, &format!("deck_w[{}]", k + 1)).is_some_and(|(p, _)| p > *l / 500.0)
+                    })
+                    .map(|(k, _)| k + 1)
+                    .collect()
+            })
+            .unwrap_or_default();
+        let deflection_ok =
+            w <= limit_w && long.is_none_or(|l| l <= limit_w) && spans_failing.is_empty();
+        let acceleration_ok = a <= DECK_A_LIMIT;
+        let comfort = comfort_level(c);
+        Assessment {
+            w,
+            w_class,
+            limit_w,
+            long,
+            spans_failing,
+            deflection_ok,
+            a,
+            a_class,
+            acceleration_ok,
+            c,
+            c_class,
+            comfort,
+            fit: deflection_ok && acceleration_ok && comfort != "not acceptable",
+        }
+    }
+
     fn verdict(&mut self) {
         self.line("## 8. Verdict at 220 km/h");
         self.line("");
-        let outcomes = self.inputs.outcomes;
         for bridge in BRIDGES {
-            let (w, wc) = self.worst(&bridge, 220.0, |c| c.deck_w);
-            let (a, ac) = self.worst(&bridge, 220.0, |c| c.deck_a);
-            let (c, cc) = self.worst(&bridge, 220.0, |c| c.car_a);
-            let limit_w = bridge.main_span() / 500.0;
-            let long = outcomes
-                .iter()
-                .find(|o| {
-                    o.run.purpose == Purpose::LongWindow
-                        && o.run.bridge.key == bridge.key
-                        && o.run.speed == 220.0
-                })
-                .map(|o| o.envelope.deck_w_max);
-            let w_all = long.map_or(w, |l| w.max(l));
-            let spans_fail: Vec<usize> = outcomes
-                .iter()
-                .find(|o| {
-                    o.run.purpose == Purpose::History
-                        && o.run.bridge.key == bridge.key
-                        && o.run.speed == 220.0
-                })
-                .map(|h| {
-                    bridge
-                        .span_lengths()
-                        .iter()
-                        .enumerate()
-                        .filter(|(k, l)| {
-                            peak(h, &format!("deck_w[{}]", k + 1))
-                                .is_some_and(|(p, _)| p > *l / 500.0)
-                        })
-                        .map(|(k, _)| k + 1)
-                        .collect()
-                })
-                .unwrap_or_default();
-            let deflection_ok = w_all <= limit_w && spans_fail.is_empty();
-            let accel_ok = a <= DECK_A_LIMIT;
-            let comfort = comfort_level(c);
+            let v = self.assess(&bridge, 220.0);
             let mut text = format!(
                 "- **`{}` ({})**: deck deflection {:.0} mm worst ({}) against L/500 = {:.0} mm",
                 bridge.key,
                 bridge.title,
-                w * 1e3,
-                wc.name(),
-                limit_w * 1e3
+                v.w * 1e3,
+                v.w_class.name(),
+                v.limit_w * 1e3
             );
-            if let Some(l) = long {
+            if let Some(l) = v.long {
                 let _ = write!(
                     text,
-                    " ({:.0} mm on smooth track watched one period longer)",
+                    "; {:.0} mm on smooth track when the deck is watched one fundamental period \
+                     longer after the car has left (§6)",
                     l * 1e3
                 );
             }
-            if !spans_fail.is_empty() {
-                let _ = write!(text, "; spans {spans_fail:?} exceed their own L/500");
+            if !v.spans_failing.is_empty() {
+                let _ = write!(text, "; spans {:?} exceed their own L/500", v.spans_failing);
             }
             let _ = write!(
                 text,
                 ": {}. Deck acceleration {:.2} m/s² ({}) against {DECK_A_LIMIT}: {}. Car body \
                  {:.2} m/s² ({}): comfort {}.",
-                if deflection_ok { "passes" } else { "**fails**" },
-                a,
-                ac.name(),
-                if accel_ok { "passes" } else { "**fails**" },
-                c,
-                cc.name(),
-                comfort
+                if v.deflection_ok {
+                    "passes"
+                } else {
+                    "**fails**"
+                },
+                v.a,
+                v.a_class.name(),
+                if v.acceleration_ok {
+                    "passes"
+                } else {
+                    "**fails**"
+                },
+                v.c,
+                v.c_class.name(),
+                v.comfort
             );
-            let overall = if deflection_ok && accel_ok && comfort != "not acceptable" {
-                " **Fit for 220 km/h** on these criteria"
+            text.push_str(if v.fit {
+                " **Fit for 220 km/h** on these criteria."
             } else {
-                " **Not fit for 220 km/h** on these criteria"
-            };
-            text.push_str(overall);
-            text.push_str(if comfort == "very good" || comfort == "good" {
-                "."
-            } else {
-                " (with the comfort as stated)."
+                " **Not fit for 220 km/h** on these criteria."
             });
             self.line(&text);
         }
@@ -866,14 +906,71 @@ impl Report<'_> {
              from displacements below 258 mm. That rests on its printed peaks; with the approaches, \
              the convective terms and the free vibration after the car leaves, the figures above \
              are the ones to judge by. All of this is one car on the seed's deck data (I_be = \
-             3.81 m⁴ for 129 m spans is very slender for a railway girder, hence f1 of a fraction of a \
-             hertz): a \
-             design check would use the real section, the real trains (EN 1991-2 HSLM or the \
-             operator's fleet) and the track's actual irregularities.",
+             3.81 m⁴ for 129 m spans is very slender for a railway girder, hence a fundamental \
+             frequency of a fraction of a hertz): a design check would use the real section, the \
+             real trains (EN 1991-2 HSLM or the operator's fleet) and the track's actual \
+             irregularities.",
         );
         self.line("");
     }
 
+    /// The README's short version: time, the 220 km/h checks, the seed comparison, one plot.
+    fn headline(&mut self, plot: &str) {
+        let i = self.inputs;
+        self.line(&format!(
+            "`scripts/wouri` ({} runs through the master, {:.0} s on {} cores{}) gives, for one \
+             car at 220 km/h (worst of all roughness classes and seeds):",
+            i.outcomes.len(),
+            i.total_wall.as_secs_f64(),
+            i.jobs,
+            if i.scope.is_full() {
+                ""
+            } else {
+                "; reduced plan"
+            }
+        ));
+        self.line("");
+        self.line("| bridge | deck deflection | L/500 | deck acceleration (limit 3.5 m/s²) | car body | verdict |");
+        self.line("|---|---|---|---|---|---|");
+        for bridge in BRIDGES {
+            let v = self.assess(&bridge, 220.0);
+            let long = v.long.map_or(String::new(), |l| {
+                format!(" ({:.0} mm watched longer)", l * 1e3)
+            });
+            self.line(&format!(
+                "| {} | {:.0} mm{long} | {:.0} mm | {:.2} m/s² | {:.2} m/s², {} | {} |",
+                bridge.title,
+                v.w * 1e3,
+                v.limit_w * 1e3,
+                v.a,
+                v.c,
+                v.comfort,
+                if v.fit { "fit" } else { "**not fit**" }
+            ));
+        }
+        self.line("");
+        let ours: Vec<String> = SEED_PEAKS
+            .iter()
+            .map(|(speed, _, _)| {
+                let c = self.case(&BRIDGES[0], Roughness::Smooth, *speed, false);
+                format!("{:.0}", c.deck_w.mean * 1e3)
+            })
+            .collect();
+        self.line(&format!(
+            "The paper's deck peaks at 60 / 100 / 150 / 220 km/h, 3.8 / 5 / 52 / 153 mm, are {} mm \
+             here (6 × 129 m, smooth track): at 60 km/h (α ≈ 0.3) a moving load is nearly static, \
+             so the paper's low-speed figures cannot come from this deck and car; the deck (f1 = {:.2} Hz) moves most for α = v/(2 f1 L) \
+             near 1, i.e. around 200 km/h, and the paper's \"no resonance up to 220 km/h\" does \
+             not follow. `out/wouri/report.md` gives the frequencies, every check at every speed, \
+             the seed's lateral terms and the reasons for each difference.",
+            ours.join(" / "),
+            self.f1(0)
+        ));
+        self.line("");
+        self.line(&format!(
+            "![deck deflection envelope against speed]({plot})"
+        ));
+    }
     fn histories(&mut self) {
         let outcomes = self.inputs.outcomes;
         self.line("## 9. Time histories (the seed's Figs 8–11)");
@@ -928,6 +1025,16 @@ impl Report<'_> {
         self.line("- `history_*.csv/.png`: the time histories.");
         self.line("");
     }
+}
+
+/// The README's headline block (markdown), with `plot` the path of the envelope plot.
+pub fn headline(inputs: &Inputs<'_>, plot: &str) -> String {
+    let mut r = Report {
+        inputs,
+        text: String::new(),
+    };
+    r.headline(plot);
+    r.text
 }
 
 /// The text of `report.md`.

@@ -1,13 +1,26 @@
 //! `readme-params`: rewrites the README's parameter table (between `<!-- params:begin -->` and
 //! `<!-- params:end -->`) from modelDescription/modelDescription.xml. With `--check`, fails
-//! instead if the README is out of date.
+//! instead if the README is out of date. With `--wouri DIR` (a finished `scripts/wouri` output,
+//! e.g. out/wouri), also puts DIR/headline.md between `<!-- wouri:begin -->` and
+//! `<!-- wouri:end -->` and copies the envelope plot to docs/wouri-envelope.png.
+
+use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use railbridge::ModelDescription;
-use wouri_study::params_table::{splice, table};
+use wouri_study::params_table::{WOURI_BEGIN, WOURI_END, splice, splice_between, table};
 
 fn main() -> anyhow::Result<()> {
-    let check = std::env::args().skip(1).any(|a| a == "--check");
+    let mut check = false;
+    let mut wouri: Option<PathBuf> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--check" => check = true,
+            "--wouri" => wouri = Some(args.next().context("--wouri needs a directory")?.into()),
+            other => bail!("unknown argument {other:?} (expected --check or --wouri DIR)"),
+        }
+    }
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let xml_path = root.join("modelDescription/modelDescription.xml");
     let readme_path = root.join("README.md");
@@ -16,9 +29,23 @@ fn main() -> anyhow::Result<()> {
     let md = ModelDescription::parse(&xml)?;
     let readme = std::fs::read_to_string(&readme_path)
         .with_context(|| format!("cannot read {}", readme_path.display()))?;
-    let updated = splice(&readme, &table(&md))?;
+    let mut updated = splice(&readme, &table(&md))?;
+    if let Some(dir) = &wouri {
+        let headline_path = dir.join("headline.md");
+        let headline = std::fs::read_to_string(&headline_path)
+            .with_context(|| format!("cannot read {}", headline_path.display()))?;
+        let block = format!("{WOURI_BEGIN}\n{}{WOURI_END}", headline);
+        updated = splice_between(&updated, WOURI_BEGIN, WOURI_END, &block)?;
+        let docs = root.join("docs");
+        std::fs::create_dir_all(&docs)?;
+        std::fs::copy(
+            dir.join("deck_w_max_vs_speed.png"),
+            docs.join("wouri-envelope.png"),
+        )
+        .context("cannot copy the envelope plot to docs/")?;
+    }
     if updated == readme {
-        eprintln!("README.md: parameter table is current");
+        eprintln!("README.md: current");
     } else if check {
         bail!(
             "README.md's parameter table is out of date: run `cargo run -p wouri-study --bin readme-params`"
@@ -26,7 +53,7 @@ fn main() -> anyhow::Result<()> {
     } else {
         std::fs::write(&readme_path, updated)
             .with_context(|| format!("cannot write {}", readme_path.display()))?;
-        eprintln!("README.md: parameter table rewritten");
+        eprintln!("README.md: rewritten");
     }
     Ok(())
 }
