@@ -43,15 +43,20 @@ struct Timing {
     jobs: usize,
     runs_wall: Duration,
     total_wall: Duration,
+    /// CPU time of this process during the runs (Linux), to tell a busy machine from slow runs.
+    runs_cpu: Option<Duration>,
 }
 
 impl Timing {
     const FILE: &str = "timing.csv";
-    const HEADER: &str = "jobs,runs_wall_s,total_wall_s";
+    const HEADER: &str = "jobs,runs_wall_s,total_wall_s,runs_cpu_s";
 
     fn write(&self, dir: &Path) -> anyhow::Result<()> {
+        let cpu = self
+            .runs_cpu
+            .map_or("nan".to_string(), |c| c.as_secs_f64().to_string());
         let text = format!(
-            "{}\n{},{},{}\n",
+            "{}\n{},{},{},{cpu}\n",
             Self::HEADER,
             self.jobs,
             self.runs_wall.as_secs_f64(),
@@ -65,8 +70,10 @@ impl Timing {
         let text = std::fs::read_to_string(&path)
             .with_context(|| format!("cannot read {}", path.display()))?;
         let values: Vec<&str> = text.lines().nth(1).unwrap_or("").split(',').collect();
-        let [jobs, runs, total] = values.as_slice() else {
-            bail!("{}: expected {}", path.display(), Self::HEADER);
+        let (jobs, runs, total, cpu) = match values.as_slice() {
+            [j, r, t] => (*j, *r, *t, None),
+            [j, r, t, c] => (*j, *r, *t, Some(*c)),
+            _ => bail!("{}: expected {}", path.display(), Self::HEADER),
         };
         let seconds = |s: &str| -> anyhow::Result<Duration> {
             Ok(Duration::from_secs_f64(s.trim().parse()?))
@@ -75,8 +82,21 @@ impl Timing {
             jobs: jobs.trim().parse()?,
             runs_wall: seconds(runs)?,
             total_wall: seconds(total)?,
+            runs_cpu: cpu.and_then(|c| seconds(c).ok()),
         })
     }
+}
+
+/// User + system CPU time of this process so far, from /proc/self/stat (Linux; clock ticks of
+/// 1/100 s, the kernel's USER_HZ on every common architecture).
+fn process_cpu() -> Option<Duration> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name (which is in parentheses and may hold spaces).
+    let rest = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    // utime and stime are fields 14 and 15 of the whole line: 12 and 13 after the name.
+    let ticks: u64 = fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?;
+    Some(Duration::from_millis(ticks * 10))
 }
 
 /// First deck frequencies of a bridge [Hz], from the physics crate's own eigenproblem.
@@ -178,8 +198,12 @@ fn main() -> anyhow::Result<()> {
             }
         );
         let runs_started = Instant::now();
+        let cpu_before = process_cpu();
         let (outcomes, failures) = execute(&fmu, &runs, jobs)?;
         let runs_wall = runs_started.elapsed();
+        let runs_cpu = process_cpu()
+            .zip(cpu_before)
+            .map(|(after, before)| after - before);
         eprintln!("wouri: runs done in {:.1} s", runs_wall.as_secs_f64());
         for failure in &failures {
             eprintln!("wouri: failed: {failure}");
@@ -190,6 +214,7 @@ fn main() -> anyhow::Result<()> {
             jobs,
             runs_wall,
             total_wall: Duration::ZERO,
+            runs_cpu,
         };
         (outcomes, failures, timing)
     };
@@ -221,6 +246,7 @@ fn main() -> anyhow::Result<()> {
     let total_wall = timing.total_wall;
     let runs_wall = timing.runs_wall;
     let jobs = timing.jobs;
+    let runs_cpu = timing.runs_cpu;
     let inputs = Inputs {
         outcomes: &outcomes,
         failures: &failures,
@@ -230,6 +256,7 @@ fn main() -> anyhow::Result<()> {
         scope: &scope,
         jobs,
         runs_wall,
+        runs_cpu,
         total_wall,
     };
     let text = report::write(&inputs);

@@ -49,6 +49,8 @@ pub struct Inputs<'a> {
     pub scope: &'a Scope,
     pub jobs: usize,
     pub runs_wall: Duration,
+    /// CPU time the study's workers got during the runs, where known.
+    pub runs_cpu: Option<Duration>,
     pub total_wall: Duration,
 }
 
@@ -191,7 +193,32 @@ impl Report<'_> {
             i.jobs,
             i.runs_wall.as_secs_f64(),
         ));
+        if let Some(cpu) = i.runs_cpu {
+            let share = cpu.as_secs_f64() / (i.runs_wall.as_secs_f64() * i.jobs as f64);
+            self.line(&format!(
+                "The workers got {:.0} s of CPU during the runs, {:.0} % of {} cores × the runs' \
+                 wall time ({:.2} ms of CPU per Newmark step){}.",
+                cpu.as_secs_f64(),
+                share * 100.0,
+                i.jobs,
+                cpu.as_secs_f64() / steps.max(1) as f64 * 1e3,
+                if share < 0.9 {
+                    ": the machine was shared with other work, which the wall time includes"
+                } else {
+                    ""
+                }
+            ));
+        }
         self.line("");
+        if total > 600.0 {
+            let needed = 600.0 * i.jobs as f64 / steps.max(1) as f64 * 1e3;
+            self.line(&format!(
+                "The full plan does not fit in 10 minutes at today's cost: it would need at most \
+                 {needed:.2} ms per Newmark step per worker (measured: {per_step:.2} ms of wall time; \
+                 `runs.csv` has every run's wall time).",
+            ));
+            self.line("");
+        }
         if !i.scope.is_full() {
             self.line(&format!(
                 "**Reduced plan** (command-line options): speeds {:?} km/h, seeds {:?}. This is \
