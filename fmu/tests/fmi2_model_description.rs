@@ -116,6 +116,7 @@ fn the_contract_names_are_all_there() {
         "conicity",
         "b0",
         "f22",
+        "convective_terms",
     ];
     let mut outputs: Vec<String> = (1..=8)
         .flat_map(|k| [format!("deck_w[{k}]"), format!("deck_a[{k}]")])

@@ -18,7 +18,8 @@ def direct_reference(repo_root, times, tmp_path):
     out = tmp_path / "direct.csv"
     env = dict(os.environ, RAILBRIDGE_DIRECT_TIMES=str(times_file), RAILBRIDGE_DIRECT_OUT=str(out))
     run = subprocess.run(
-        ["cargo", "test", "--release", "--quiet", "-p", "railbridge-fmu", "--test", "fmi2_direct", "--",
+        # --workspace: the same feature resolution as scripts/test's cargo test, so nothing rebuilds
+        ["cargo", "test", "--release", "--quiet", "--workspace", "--test", "fmi2_direct", "--",
          "--ignored", "--exact", "write_direct_reference"],
         cwd=repo_root, env=env, capture_output=True, text=True, timeout=1800,
     )

@@ -546,6 +546,9 @@ static VARIABLES: &[Variable] = &[
             |p| p.b0, |p, x| p.b0 = x),
         real("f22", 51, "N", (0.0, 1.0e10), "Kalker lateral creep coefficient f22 of eq. 63",
             |p| p.f22, |p, x| p.f22 = x),
+        Variable { name: "convective_terms", vr: 52,
+            description: "keep the convective terms of the wheels' kinematics (2v N'X' + v^2 N''X); false reproduces the seed's formulation",
+            kind: Kind::Boolean { get: |p| p.convective_terms, set: |p, b| p.convective_terms = b } },
         // --- the input ---
         Variable { name: "acceleration", vr: INPUT_ACCELERATION,
             description: "longitudinal acceleration of the train (braking < 0); may change between steps",
