@@ -140,6 +140,41 @@ impl Report<'_> {
             })
     }
 
+    /// The swept speeds at which the worst sample of every roughness class stays within
+    /// `limit`, as ranges ("60–140, 230–300"), or "none".
+    fn passing_ranges(&self, bridge: &Bridge, pick: fn(&Case) -> Summary, limit: f64) -> String {
+        let speeds = self.speeds();
+        let pass: Vec<bool> = speeds
+            .iter()
+            .map(|&v| {
+                let (worst, _) = self.worst(bridge, v, pick);
+                worst <= limit
+            })
+            .collect();
+        let mut ranges = Vec::new();
+        let mut start: Option<usize> = None;
+        for i in 0..=speeds.len() {
+            let ok = pass.get(i).copied().unwrap_or(false);
+            match (ok, start) {
+                (true, None) => start = Some(i),
+                (false, Some(s)) => {
+                    ranges.push(if s == i - 1 {
+                        format!("{}", speeds[s])
+                    } else {
+                        format!("{}–{}", speeds[s], speeds[i - 1])
+                    });
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        if ranges.is_empty() {
+            "none".into()
+        } else {
+            ranges.join(", ")
+        }
+    }
+
     /// The highest swept speed up to which every sample of `roughness` stays within `limit`.
     fn holds_up_to(
         &self,
@@ -424,21 +459,28 @@ impl Report<'_> {
                     (f64::NAN, f64::NEG_INFINITY),
                     |a, b| if b.1 > a.1 { b } else { a },
                 );
+            let low = self
+                .case(bridge, Roughness::Smooth, self.speeds()[0], false)
+                .deck_w
+                .mean;
             self.line(&format!(
                 "- `{}`: α = 1 at {v1:.0} km/h. The smooth-track deck envelope is largest at {} km/h \
-                 (α = {:.2}): {:.1} mm.",
+                 (α = {:.2}): {:.1} mm, {:.1} times its value at {} km/h.",
                 bridge.key,
                 peak.0,
                 alpha(peak.0, self.f1(b), bridge.main_span()),
-                peak.1 * 1e3
+                peak.1 * 1e3,
+                peak.1 / low,
+                self.speeds()[0]
             ));
         }
         self.line("");
         self.line(
             &format!(
-                "Resonance in the seed's sense (\"the bridge does not enter into resonance up to \
-                 220 km/h\") is therefore not the question for this deck: 60–220 km/h is the range \
-                 α ≈ {:.2}–{:.2}, where a single heavy load makes it move most. For scale, EN 1991-2 \
+                "So the deck does resonate with the passage of the car, in the sense that matters \
+                 for a single load: the seed's \"the bridge does not enter into resonance up to \
+                 220 km/h\" does not hold, since 60–220 km/h is the range α ≈ {:.2}–{:.2} where a \
+                 single heavy load makes it move most. For scale, EN 1991-2 \
                  Fig. 6.10 bounds the fundamental frequency of the bridges its simplified method \
                  covers from below by 23.58 L^-0.592 ≈ 1.5 Hz at L = 100 m (the figure stops there); \
                  this deck's f1 is {:.0} times lower, so a dynamic analysis like this one is needed.",
@@ -799,6 +841,29 @@ impl Report<'_> {
         self.line("");
     }
 
+    /// Where the lateral terms push the deck acceleration over its limit.
+    fn lateral_note(&mut self) {
+        let bridge = BRIDGES[0];
+        let over: Vec<String> = LATERAL_SPEEDS
+            .iter()
+            .filter(|s| self.speeds().contains(s))
+            .filter(|&&s| {
+                self.case(&bridge, Roughness::GermanLow, s, true).deck_a.max > DECK_A_LIMIT
+            })
+            .map(|s| format!("{s}"))
+            .collect();
+        if !over.is_empty() {
+            self.line(&format!(
+                "With the terms on, the deck acceleration exceeds {DECK_A_LIMIT} m/s² at {} km/h, \
+                 though nothing about the bridge has changed: the terms act as a large, fast-varying \
+                 vertical force at the wheels. Deflections move by a few per cent either way. The \
+                 study's checks and verdict use the default, terms off.",
+                over.join(", ")
+            ));
+            self.line("");
+        }
+    }
+
     /// (off, on) values of the same seed on german_low, seed bridge, at `speed`.
     fn paired(&self, speed: f64, pick: fn(&crate::execute::Envelope) -> f64) -> Vec<(f64, f64)> {
         let outcomes = self.inputs.outcomes;
@@ -926,7 +991,22 @@ impl Report<'_> {
                 " **Not fit for 220 km/h** on these criteria."
             });
             self.line(&text);
+            self.line(&format!(
+                "  Over the whole sweep (km/h, worst sample of every class, standard window): \
+                 deflection within L/500 at {}; deck acceleration within {DECK_A_LIMIT} m/s² at {}; \
+                 car body at most acceptable ({} m/s²) at {}. Trains that cross slower than the line \
+                 speed (braking, restrictions) meet these speeds too.",
+                self.passing_ranges(&bridge, |c| c.deck_w, v.limit_w),
+                self.passing_ranges(&bridge, |c| c.deck_a, DECK_A_LIMIT),
+                COMFORT[2].0,
+                self.passing_ranges(&bridge, |c| c.car_a, COMFORT[2].0),
+            ));
         }
+        self.line("");
+        self.line(
+            "The long window (§6) was run at 220 km/h only; above α ≈ 1 the standard window may \
+             understate the deck's free vibration at other speeds too.",
+        );
         self.line("");
         self.line(
             "The seed concluded the bridge \"could support modern fast locomotives\" at 220 km/h \
@@ -976,6 +1056,28 @@ impl Report<'_> {
             ));
         }
         self.line("");
+        for bridge in BRIDGES {
+            let limit_w = bridge.main_span() / 500.0;
+            let peak = self
+                .speeds()
+                .iter()
+                .map(|&v| (v, self.worst(&bridge, v, |c| c.deck_w).0))
+                .filter(|(_, w)| w.is_finite())
+                .fold(
+                    (f64::NAN, f64::NEG_INFINITY),
+                    |a, b| if b.1 > a.1 { b } else { a },
+                );
+            self.line(&format!(
+                "- {}: deck deflection within L/500 at {} km/h only; it peaks at {:.0} mm at {} km/h. \
+                 Car body within 2.0 m/s² at {} km/h.",
+                bridge.title,
+                self.passing_ranges(&bridge, |c| c.deck_w, limit_w),
+                peak.1 * 1e3,
+                peak.0,
+                self.passing_ranges(&bridge, |c| c.car_a, COMFORT[2].0),
+            ));
+        }
+        self.line("");
         let ours: Vec<String> = SEED_PEAKS
             .iter()
             .map(|(speed, _, _)| {
@@ -986,12 +1088,14 @@ impl Report<'_> {
         self.line(&format!(
             "The paper's deck peaks at 60 / 100 / 150 / 220 km/h, 3.8 / 5 / 52 / 153 mm, are {} mm \
              here (6 × 129 m, smooth track): at 60 km/h (α ≈ 0.3) a moving load is nearly static, \
-             so the paper's low-speed figures cannot come from this deck and car; the deck (f1 = {:.2} Hz) moves most for α = v/(2 f1 L) \
-             near 1, i.e. around 200 km/h, and the paper's \"no resonance up to 220 km/h\" does \
-             not follow. `out/wouri/report.md` gives the frequencies, every check at every speed, \
-             the seed's lateral terms and the reasons for each difference.",
+             so the paper's low-speed figures cannot come from this deck and car; the deck \
+             (f1 = {:.2} Hz) moves most for α = v/(2 f1 L) near 1 (α = {:.2} at 220 km/h), and the \
+             paper's \"no resonance up to 220 km/h\" does not hold. `out/wouri/report.md` gives \
+             the frequencies, every check at every speed, the seed's lateral terms and the reasons \
+             for each difference.",
             ours.join(" / "),
-            self.f1(0)
+            self.f1(0),
+            alpha(220.0, self.f1(0), BRIDGES[0].main_span())
         ));
         self.line("");
         self.line(&format!(
@@ -1078,6 +1182,7 @@ pub fn write(inputs: &Inputs<'_>) -> String {
     r.checks();
     r.residual();
     r.lateral();
+    r.lateral_note();
     r.verdict();
     r.histories();
     r.files();
