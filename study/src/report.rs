@@ -315,7 +315,10 @@ impl Report<'_> {
             "- Time step of the sweeps: a constant distance per step, dt = {DISTANCE_PER_STEP} m / v \
              (v in m/s), at most {DT_MAX} s: {:.3e} s at 220 km/h, {:.3e} s at 300 km/h, {DT_MAX} s up \
              to 108 km/h. The FMU's default dt = 1e-3 s is converged (halving dt and l_re changes \
-             the 220 km/h peaks by 0.03 %) and dt = 2e-3 s stays within 0.2 % at 220 km/h; {}",
+             the 220 km/h peaks by 0.03 %) and dt = 2e-3 s stays within 0.2 % at 220 km/h. \
+             At the {DT_MAX} s cap the displacement envelopes stay within 0.03 % of dt = 1e-3 s \
+             (measured at 60 km/h) but `deck_a_max` is up to ~20 % high (0.080 against \
+             0.067 m/s² at 60 km/h): read the low-speed deck accelerations as upper bounds; {}",
             crate::plan::sweep_dt(220.0),
             crate::plan::sweep_dt(300.0),
             self.dt_check()
