@@ -201,25 +201,21 @@ fn render(x: &mut impl Write, guid: &str) -> fmt::Result {
     // The dependencies attributes are omitted: each output may depend on the one known, the
     // input `acceleration` (the contact forces see the train's current acceleration), and at
     // initialization on all parameters.
-    let _ = x.write_str("  <ModelStructure>\n    <Outputs>\n");
-    for (i, _) in TABLE
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality() == Causality::Output)
-    {
-        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+    // Outputs and InitialUnknowns list the same variables: the outputs.
+    let _ = x.write_str("  <ModelStructure>\n");
+    for section in ["Outputs", "InitialUnknowns"] {
+        let _ = writeln!(x, "    <{section}>");
+        for (i, _) in TABLE
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality() == Causality::Output)
+        {
+            let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+        }
+        let _ = writeln!(x, "    </{section}>");
     }
-    let _ = x.write_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (i, _) in TABLE
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality() == Causality::Output)
-    {
-        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
-    }
-    x.write_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n")
+    x.write_str("  </ModelStructure>\n</fmiModelDescription>\n")
 }
 
 #[cfg(test)]

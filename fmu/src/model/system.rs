@@ -10,7 +10,7 @@ use super::deck::{Deck, ShapeVec};
 use super::irregularity::{Irregularity, Profile};
 use super::newmark::Newmark;
 use super::parameters::{ParameterError, Parameters, TrackModel};
-use super::sparse::{Assembly, Csr, CsrPair};
+use super::sparse::{Assembly, CsrPair};
 use super::track::Track;
 use super::vehicle::Train;
 use thiserror::Error;
@@ -170,9 +170,10 @@ struct Model {
     irregularity: Irregularity,
     /// Track/deck DOFs; vehicle DOFs follow.
     n_t: usize,
-    m_t: Csr,
-    c_t: Csr,
-    k_t: Csr,
+    /// M, C, K of the track/deck as assembled (each step length's factor is built from them).
+    m_t: Assembly,
+    c_t: Assembly,
+    k_t: Assembly,
     /// M and C of the track/deck on one pattern, for the right-hand sides.
     mc_t: CsrPair,
     midspans: Vec<ShapeVec>,
@@ -445,10 +446,10 @@ impl System {
             train,
             irregularity,
             n_t,
-            m_t: m.to_csr(),
-            c_t: c.to_csr(),
-            k_t: k.to_csr(),
             mc_t: CsrPair::new(&m, &c),
+            m_t: m,
+            c_t: c,
+            k_t: k,
             midspans,
             frequencies_hz: omega
                 .iter()
@@ -467,7 +468,7 @@ impl System {
         let mut x = vec![0.0; n];
         model.forces(&contacts, false, &mut x);
         let mut statics = ContactSolver::new(
-            &model.k_t,
+            &model.k_t.to_csr(),
             &model.train.k,
             model.train.block,
             model.train.n_vehicles,
@@ -558,16 +559,9 @@ impl System {
         let p = &self.model.params;
         let nm = Newmark::new(p.newmark_beta, p.newmark_gamma, h);
         let mut a_tt = Assembly::new(self.model.n_t);
-        let to_assembly = |csr: &Csr, scale: f64, a: &mut Assembly| {
-            for i in 0..csr.n {
-                for (j, v) in csr.row(i) {
-                    a.add(i, j, scale * v);
-                }
-            }
-        };
-        to_assembly(&self.model.k_t, 1.0, &mut a_tt);
-        to_assembly(&self.model.m_t, nm.a0, &mut a_tt);
-        to_assembly(&self.model.c_t, nm.a1, &mut a_tt);
+        a_tt.add_scaled(&self.model.k_t, 1.0);
+        a_tt.add_scaled(&self.model.m_t, nm.a0);
+        a_tt.add_scaled(&self.model.c_t, nm.a1);
         let tr = &self.model.train;
         let a_vv: Vec<f64> = (0..tr.k.len())
             .map(|i| tr.k[i] + nm.a0 * tr.m[i] + nm.a1 * tr.c[i])
