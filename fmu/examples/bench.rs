@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     sys.advance_to(stop)?;
     let run = t1.elapsed().as_secs_f64();
     let steps = (stop / p.dt).ceil();
-    let (factor, column_solves) = sys.solver_stats();
+    let (factor, path_solves) = sys.solver_stats();
     println!(
         "Wouri crossing, 220 km/h, german_low, dt = {} s: {} unknowns",
         p.dt,
@@ -66,9 +66,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         stop / run
     );
     println!(
-        "  {steps} steps, {:.1} µs per step; factor L holds {factor} values; {column_solves} column solves ({:.3} per step)",
+        "  {steps} steps, {:.1} µs per step; factor L holds {factor} values; {path_solves} contact paths ({:.3} per step)",
         run / steps * 1e6,
-        column_solves as f64 / steps
+        path_solves as f64 / steps
     );
     let o = sys.outputs();
     println!(

@@ -8,11 +8,15 @@
 //! 52–54) and [0; b_h] (the suspension point on the vehicle); the right vectors carry the same
 //! DOFs with other coefficients (the wheel's convective kinematics make them differ from the
 //! left ones). The Sherman–Morrison–Woodbury identity turns this into one sparse solve with
-//! A_tt, a small dense system of size 2·axles, and a few columns of A_tt⁻¹ at the track DOFs
-//! under the wheels, cached: a wheel needs two new columns each time it enters a new element.
+//! A_tt, a small dense system of size 2·axles, and the entries of A_tt⁻¹ between the track
+//! DOFs under the wheels. Those entries come from each DOF's path in the factor's elimination
+//! tree (a few hundred positions), cached: a wheel needs two new paths each time it enters a
+//! new element. The solve is split in halves: between them the solution is read under the
+//! wheels and the correction is subtracted from the right-hand side, both on the DOFs' reach
+//! in the factor, so nothing but the solve itself runs over the whole track.
 
 use super::deck::ShapeVec;
-use super::sparse::{Cholesky, Csr};
+use super::sparse::{Cholesky, Csr, Path, Reach};
 use std::collections::HashMap;
 
 /// One axle's coupling at the current step: L = [[N; 0], [0; b]],
@@ -51,6 +55,9 @@ impl Coupling {
     }
 }
 
+/// Paths kept for the axles behind (a path is a few kB; a train of 100 cars needs ~2000).
+const PATHS_KEPT: usize = 4096;
+
 pub struct ContactSolver {
     a_tt: Cholesky,
     n_t: usize,
@@ -58,11 +65,16 @@ pub struct ContactSolver {
     a_vv_inv: Vec<f64>,
     block: usize,
     n_vehicles: usize,
-    columns: HashMap<usize, (Vec<f64>, u64)>,
+    /// The DOFs under the wheels at the last step and their reach (they change only when a
+    /// wheel enters a new element), with the forward path of each DOF and the entries of
+    /// A_tt⁻¹ between them (`gram[a * len + b]` for `reach.dofs()[a]`, `[b]`).
+    reach: Reach,
+    /// Paths by DOF, with the step each was last used: the axles behind use the front axle's.
+    paths: HashMap<usize, (Path, u64)>,
     tick: u64,
-    capacity: usize,
-    /// Sparse solves done for columns so far (for the benchmark's accounting).
-    pub column_solves: u64,
+    gram: Vec<f64>,
+    /// Forward paths computed so far (for the benchmark's accounting).
+    pub path_solves: u64,
 }
 
 impl ContactSolver {
@@ -76,18 +88,17 @@ impl ContactSolver {
         let a_tt_factor = Cholesky::new(a_tt)?;
         let a_vv_inv = invert(a_vv, block).ok_or("vehicle block is singular")?;
         let n_t = a_tt.n;
-        // Keep at most ~64 MB of cached columns (at least enough for a few cars).
-        let capacity = (64_000_000 / (8 * n_t.max(1))).max(64);
         Ok(ContactSolver {
             a_tt: a_tt_factor,
             n_t,
             a_vv_inv,
             block,
             n_vehicles,
-            columns: HashMap::new(),
+            reach: Reach::default(),
+            paths: HashMap::new(),
             tick: 0,
-            capacity,
-            column_solves: 0,
+            gram: Vec::new(),
+            path_solves: 0,
         })
     }
 
@@ -100,56 +111,102 @@ impl ContactSolver {
         self.a_tt.solve_in_place(b);
     }
 
-    fn ensure_column(&mut self, dof: usize) {
-        let tick = self.tick;
-        if let Some(entry) = self.columns.get_mut(&dof) {
-            entry.1 = tick;
+    /// Makes `dofs` (sorted, no repeats) the DOFs under the wheels: their reach, paths and
+    /// the entries of A_tt⁻¹ between them. Every entry is a function of its two DOFs alone,
+    /// whatever was cached before, so restored runs repeat bit for bit.
+    fn move_to(&mut self, dofs: &[usize]) {
+        if self.reach.dofs() == dofs {
             return;
         }
-        if self.columns.len() >= self.capacity {
-            // Drop the least recently used half; values never depend on what is cached.
-            let mut ticks: Vec<u64> = self.columns.values().map(|e| e.1).collect();
+        let old = std::mem::take(&mut self.reach);
+        let old_gram = std::mem::take(&mut self.gram);
+        self.tick += 1;
+        if self.paths.len() > PATHS_KEPT {
+            // Drop the least recently used half.
+            let mut ticks: Vec<u64> = self.paths.values().map(|p| p.1).collect();
             ticks.sort_unstable();
             let cut = ticks[ticks.len() / 2];
-            self.columns.retain(|_, e| e.1 > cut);
+            self.paths.retain(|_, p| p.1 > cut);
         }
-        let mut col = vec![0.0; self.n_t];
-        col[dof] = 1.0;
-        self.a_tt.solve_in_place(&mut col);
-        self.column_solves += 1;
-        self.columns.insert(dof, (col, tick));
+        for &d in dofs {
+            match self.paths.get_mut(&d) {
+                Some(p) => p.1 = self.tick,
+                None => {
+                    let path = self.a_tt.forward_path(d);
+                    self.paths.insert(d, (path, self.tick));
+                    self.path_solves += 1;
+                }
+            }
+        }
+        let len = dofs.len();
+        let mut gram = vec![0.0; len * len];
+        let (old_dofs, old_len) = (old.dofs(), old.dofs().len());
+        for a in 0..len {
+            for b in a..len {
+                let reused = match (
+                    old_dofs.binary_search(&dofs[a]),
+                    old_dofs.binary_search(&dofs[b]),
+                ) {
+                    (Ok(oa), Ok(ob)) => Some(old_gram[oa * old_len + ob]),
+                    _ => None,
+                };
+                let entry = reused.unwrap_or_else(|| {
+                    self.a_tt
+                        .inverse_entry(&self.paths[&dofs[a]].0, &self.paths[&dofs[b]].0)
+                });
+                gram[a * len + b] = entry;
+                gram[b * len + a] = entry;
+            }
+        }
+        self.gram = gram;
+        self.reach = self.a_tt.reach(dofs);
     }
 
     /// Solves (S₀ + Σ W D Wᵀ) x = r in place; `r` holds track DOFs first, then vehicle DOFs.
     pub fn solve(&mut self, couplings: &[Coupling], r: &mut [f64]) -> Result<(), String> {
-        self.tick += 1;
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.a_tt.solve_in_place(rt);
         self.apply_a_vv_inv(rv);
         let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
         if active.is_empty() {
+            self.a_tt.solve_in_place(rt);
             return Ok(());
         }
-        for c in &active {
-            for (dof, _) in c.n.entries() {
-                self.ensure_column(dof);
-            }
-        }
+        let dofs: Vec<usize> = active
+            .iter()
+            .flat_map(|c| c.n.entries().chain(c.r1.entries()).chain(c.r2.entries()))
+            .map(|(d, _)| d)
+            .collect();
+        let mut sorted = dofs;
+        sorted.sort_unstable();
+        sorted.dedup();
+        self.move_to(&sorted);
+        let dofs = self.reach.dofs();
+        let len = dofs.len();
+        // Every DOF of these couplings is in `dofs`: it was built from them above.
+        let index = |d: usize| dofs.binary_search(&d).unwrap_or_else(|_| unreachable!());
+        // y = A_tt⁻¹ r_t, read only under the wheels for now.
+        self.a_tt.start_solve(rt);
+        let mut y_at = vec![0.0; dofs.len()];
+        self.a_tt.solution_at(&self.reach, &mut y_at);
+        let dot_at = |v: &ShapeVec| -> f64 { v.entries().map(|(d, c)| c * y_at[index(d)]).sum() };
         let h = active.len();
         let dim = 2 * h;
-        let col = |dof: usize| &self.columns[&dof].0;
+        // (A_tt⁻¹ v)ᵀ N for two shape vectors on the DOFs under the wheels.
+        let gram = &self.gram;
+        let entry = |u: &ShapeVec, v: &ShapeVec| -> f64 {
+            u.entries()
+                .map(|(du, cu)| {
+                    let row = &gram[index(du) * len..];
+                    cu * v.entries().map(|(dv, cv)| cv * row[index(dv)]).sum::<f64>()
+                })
+                .sum()
+        };
         // Capacitance I + Rᵀ S₀⁻¹ L; S₀ is block diagonal, so a column [N_k; 0] meets only the
         // track parts of R and [0; b_k] only the vehicle parts.
         let mut lhs = vec![0.0; dim * dim];
         for (k, ck) in active.iter().enumerate() {
-            // A_tt⁻¹ N_k restricted to the DOFs each row needs, via the cached columns.
             for (i, ci) in active.iter().enumerate() {
-                let (mut t1, mut t2) = (0.0, 0.0);
-                for (dk, vk) in ck.n.entries() {
-                    let column = col(dk);
-                    t1 += vk * ci.r1.dot(column);
-                    t2 += vk * ci.r2.dot(column);
-                }
+                let (t1, t2) = (entry(&ci.r1, &ck.n), entry(&ci.r2, &ck.n));
                 let bb = self.b_a_vv_inv_b(&ci.b, &ck.b);
                 lhs[(2 * i) * dim + 2 * k] = t1;
                 lhs[(2 * i + 1) * dim + 2 * k] = t2;
@@ -164,27 +221,24 @@ impl ContactSolver {
         let mut rhs = vec![0.0; dim];
         for (i, c) in active.iter().enumerate() {
             let by: f64 = c.b.iter().map(|&(d, v)| v * rv[d]).sum();
-            rhs[2 * i] = c.r1.dot(rt) + c.r1_b * by;
-            rhs[2 * i + 1] = c.r2.dot(rt) + c.r2_b * by;
+            rhs[2 * i] = dot_at(&c.r1) + c.r1_b * by;
+            rhs[2 * i + 1] = dot_at(&c.r2) + c.r2_b * by;
         }
         let z = solve_dense(&mut lhs, &mut rhs, dim).ok_or("singular contact system")?;
-        // x = y − S₀⁻¹ W z
+        // x = y − S₀⁻¹ W z: on the track, A_tt⁻¹ (r_t − Σ N_k z_k), the sum being nonzero only
+        // under the wheels, so it is subtracted on the reach before the back pass.
+        let mut q = vec![0.0; dofs.len()];
         let mut wv = vec![0.0; rv.len()];
         for (i, c) in active.iter().enumerate() {
-            let zt = z[2 * i];
-            if zt != 0.0 {
-                for (dof, v) in c.n.entries() {
-                    let column = &self.columns[&dof].0;
-                    let s = zt * v;
-                    for (x, g) in rt.iter_mut().zip(column) {
-                        *x -= s * g;
-                    }
-                }
+            for (dof, v) in c.n.entries() {
+                q[index(dof)] += z[2 * i] * v;
             }
             for &(d, v) in &c.b {
                 wv[d] += z[2 * i + 1] * v;
             }
         }
+        self.a_tt.subtract_forward(&self.reach, &q);
+        self.a_tt.finish_solve(rt);
         self.apply_a_vv_inv(&mut wv);
         for (x, w) in rv.iter_mut().zip(&wv) {
             *x -= w;

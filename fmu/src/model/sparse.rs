@@ -5,11 +5,12 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
-    factorize_symbolic_cholesky,
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Conj, MatMut, Par, Side};
+#[cfg(test)]
+use faer::{Conj, MatMut, sparse::linalg::cholesky::LltRef};
+use faer::{Par, Side};
 
 /// Entries of a symmetric matrix being assembled; duplicates add up.
 #[derive(Clone, Debug, Default)]
@@ -142,13 +143,14 @@ impl Csr {
 }
 
 /// Two matrices on one sparsity pattern, so that y += A u + B w is one pass over the
-/// indices (the mass and damping products of every Newmark right-hand side).
+/// indices (the mass and damping products of every Newmark right-hand side). The values are
+/// stored in pairs [a, b] and the vectors are read in pairs [u, w]: one index, two 16-byte
+/// loads and one two-lane multiply–add per entry.
 #[derive(Clone, Debug)]
 pub struct CsrPair {
-    row_ptr: Vec<usize>,
+    row_ptr: Vec<u32>,
     col: Vec<u32>,
-    a: Vec<f64>,
-    b: Vec<f64>,
+    ab: Vec<[f64; 2]>,
 }
 
 impl CsrPair {
@@ -160,119 +162,327 @@ impl CsrPair {
             .extend(b.entries.iter().map(|&(i, j, _)| (i, j, 1.0)));
         let pattern = both.to_csr();
         let (ca, cb) = (a.to_csr(), b.to_csr());
-        let mut pair = CsrPair {
-            row_ptr: pattern.row_ptr.clone(),
-            col: pattern.col.iter().map(|&j| j as u32).collect(),
-            a: vec![0.0; pattern.nnz()],
-            b: vec![0.0; pattern.nnz()],
-        };
+        let mut ab = vec![[0.0; 2]; pattern.nnz()];
         for i in 0..a.n {
-            for k in pattern.row_ptr[i]..pattern.row_ptr[i + 1] {
-                let j = pattern.col[k];
-                pair.a[k] = ca.get(i, j);
-                pair.b[k] = cb.get(i, j);
+            let (s, e) = (pattern.row_ptr[i], pattern.row_ptr[i + 1]);
+            for (slot, &j) in ab[s..e].iter_mut().zip(&pattern.col[s..e]) {
+                *slot = [ca.get(i, j), cb.get(i, j)];
             }
         }
-        pair
+        // `mul_add` reads the vectors unchecked at these columns, and the indices are u32.
+        assert!(
+            pattern.col.iter().all(|&j| j < a.n) && pattern.nnz() < u32::MAX as usize,
+            "CsrPair: an assembled entry lies outside the matrix"
+        );
+        CsrPair {
+            row_ptr: pattern.row_ptr.iter().map(|&k| k as u32).collect(),
+            col: pattern.col.iter().map(|&j| j as u32).collect(),
+            ab,
+        }
     }
 
-    /// y += A u + B w.
-    pub fn mul_add(&self, u: &[f64], w: &[f64], y: &mut [f64]) {
-        for (i, yi) in y.iter_mut().enumerate().take(self.row_ptr.len() - 1) {
-            let (s, e) = (self.row_ptr[i], self.row_ptr[i + 1]);
-            let mut acc = 0.0;
-            for ((&j, &a), &b) in self.col[s..e].iter().zip(&self.a[s..e]).zip(&self.b[s..e]) {
-                let j = j as usize;
-                acc += a * u[j] + b * w[j];
+    pub fn n(&self) -> usize {
+        self.row_ptr.len() - 1
+    }
+
+    /// y += A u + B w, with `uw[j] = [u_j, w_j]`.
+    pub fn mul_add(&self, uw: &[[f64; 2]], y: &mut [f64]) {
+        let n = self.n();
+        assert!(
+            uw.len() >= n && y.len() >= n,
+            "CsrPair::mul_add: vectors too short"
+        );
+        for (i, yi) in y.iter_mut().enumerate().take(n) {
+            let (s, e) = (self.row_ptr[i] as usize, self.row_ptr[i + 1] as usize);
+            let (cols, ab) = (&self.col[s..e], &self.ab[s..e]);
+            // Two chains of sums per row (even and odd entries): a row's sum is one chain of
+            // adds otherwise, and it is that chain, not the loads, that sets the pace.
+            let mut acc = [[0.0; 2]; 2];
+            let pairs = cols.chunks_exact(2).zip(ab.chunks_exact(2));
+            for (j2, ab2) in pairs {
+                for k in 0..2 {
+                    // SAFETY: every column index comes from an assembly of this size n, and
+                    // uw.len() >= n was asserted above.
+                    let [u, w] = unsafe { *uw.get_unchecked(j2[k] as usize) };
+                    acc[k][0] += ab2[k][0] * u;
+                    acc[k][1] += ab2[k][1] * w;
+                }
             }
-            *yi += acc;
+            if cols.len() % 2 == 1 {
+                let last = cols.len() - 1;
+                // SAFETY: as above.
+                let [u, w] = unsafe { *uw.get_unchecked(cols[last] as usize) };
+                acc[0][0] += ab[last][0] * u;
+                acc[0][1] += ab[last][1] * w;
+            }
+            *yi += (acc[0][0] + acc[0][1]) + (acc[1][0] + acc[1][1]);
         }
     }
 }
 
 /// The sparse LLᵀ factor of a symmetric positive definite matrix, so a solve allocates
-/// nothing. faer orders (AMD) and factors; the solve runs on a compact copy of L (u32 indices,
-/// diagonal first in each column): ~4x fewer instructions than faer's generic multi-column
-/// sparse triangular solve on these very sparse factors (counted with callgrind).
+/// nothing. faer orders (AMD) and factors; the solves run on a compact copy (see
+/// `CompactFactor`): ~4x fewer instructions than faer's generic multi-column sparse
+/// triangular solve on these very sparse factors (counted with callgrind).
+///
+/// Besides the whole solve it offers the pieces of one, so that a few unknowns can be read
+/// from the solution, and a sparse right-hand side added, at the cost of the paths from those
+/// unknowns to the root of the elimination tree (`Reach`) instead of a pass over all of them.
 pub struct Cholesky {
-    symbolic: SymbolicCholesky<usize>,
-    values: Vec<f64>,
-    work: MemBuffer,
     n: usize,
-    compact: Option<CompactFactor>,
+    factor: CompactFactor,
+    /// Values of L as faer stored them.
+    factor_len: usize,
+    /// faer's own factor, kept in tests as the reference the compact passes are checked against.
+    #[cfg(test)]
+    reference: (SymbolicCholesky<usize>, Vec<f64>, MemBuffer),
 }
 
-/// L in compressed columns with the diagonal first, and the fill-reducing permutation.
+/// The factor rewritten as A = Pᵀ U D Uᵀ P with U unit lower triangular (compressed columns,
+/// u32 indices, diagonal dropped) and D⁻¹ stored. On these factors AMD leaves an elimination
+/// tree close to a path (depth ~1400 of 5000 columns on the Wouri track), so a solve is a long
+/// chain of dependent columns and its speed is the latency of one link: a unit diagonal keeps
+/// the division (or even a multiplication) out of that chain.
 struct CompactFactor {
     col_ptr: Vec<u32>,
     row_idx: Vec<u32>,
     val: Vec<f64>,
+    inv_diag: Vec<f64>,
     perm: Vec<u32>,
-    scratch: Vec<f64>,
+    /// Position of each original unknown in the factor's order (the inverse of `perm`).
+    perm_inv: Vec<u32>,
+    /// The vector between the forward and the back pass, in the factor's order.
+    mid: Vec<f64>,
+    /// Work for the passes restricted to a reach; zero outside them.
+    part: Vec<f64>,
+}
+
+/// Some unknowns of a factored system and every ancestor of theirs in the elimination tree:
+/// the only positions the forward pass from those unknowns, or the back pass to them, touches.
+#[derive(Clone, Debug, Default)]
+pub struct Reach {
+    /// The unknowns, sorted, without repeats.
+    dofs: Vec<usize>,
+    /// Their positions in the factor's order.
+    positions: Vec<u32>,
+    /// The reach in the factor's order, ascending.
+    nodes: Vec<u32>,
+}
+
+/// A sparse vector on one path of the elimination tree (positions in the factor's order,
+/// ascending): the scaled forward pass from one unknown.
+#[derive(Clone, Debug, Default)]
+pub struct Path {
+    positions: Vec<u32>,
+    values: Vec<f64>,
+}
+
+impl Reach {
+    pub fn dofs(&self) -> &[usize] {
+        &self.dofs
+    }
 }
 
 impl CompactFactor {
-    fn from_faer(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Option<CompactFactor> {
+    fn from_faer(
+        symbolic: &SymbolicCholesky<usize>,
+        values: &[f64],
+    ) -> Result<CompactFactor, String> {
         use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
         let SymbolicCholeskyRaw::Simplicial(simplicial) = symbolic.raw() else {
-            return None;
+            return Err("the factor is not simplicial".into());
         };
         let n = symbolic.nrows();
         let (cp, ri) = (simplicial.col_ptr(), simplicial.row_idx());
         if n >= u32::MAX as usize || ri.len() >= u32::MAX as usize || values.len() != ri.len() {
-            return None;
+            return Err(format!(
+                "the factor is too large for u32 indices ({} values)",
+                ri.len()
+            ));
         }
-        for j in 0..n {
-            if cp[j] >= cp[j + 1] || ri[cp[j]] != j {
-                return None; // the diagonal must lead its column
-            }
-        }
-        // `solve` indexes without bounds checks: every index must be in range.
-        if cp.len() != n + 1 || cp[n] != ri.len() || ri.iter().any(|&r| r >= n) {
-            return None;
+        // The passes index without bounds checks: every index must be in range, and each
+        // column must hold its (positive) diagonal first and then rows below it.
+        let well_formed = cp.len() == n + 1
+            && cp[n] == ri.len()
+            && (0..n).all(|j| {
+                cp[j] < cp[j + 1]
+                    && ri[cp[j]] == j
+                    && values[cp[j]] > 0.0
+                    && ri[cp[j] + 1..cp[j + 1]].iter().all(|&r| r > j && r < n)
+            });
+        if !well_formed {
+            return Err("the factor's structure is not the expected one".into());
         }
         let perm: Vec<u32> = match symbolic.perm() {
             Some(p) => p.arrays().0.iter().map(|&i| i as u32).collect(),
             None => (0..n as u32).collect(),
         };
-        Some(CompactFactor {
-            col_ptr: cp.iter().map(|&i| i as u32).collect(),
-            row_idx: ri.iter().map(|&i| i as u32).collect(),
-            val: values.to_vec(),
+        let mut perm_inv = vec![0u32; n];
+        for (k, &p) in perm.iter().enumerate() {
+            perm_inv[p as usize] = k as u32;
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(ri.len() - n);
+        let mut val = Vec::with_capacity(ri.len() - n);
+        let mut inv_diag = Vec::with_capacity(n);
+        col_ptr.push(0u32);
+        for j in 0..n {
+            let d = values[cp[j]];
+            inv_diag.push(1.0 / (d * d));
+            for k in cp[j] + 1..cp[j + 1] {
+                row_idx.push(ri[k] as u32);
+                val.push(values[k] / d);
+            }
+            col_ptr.push(row_idx.len() as u32);
+        }
+        Ok(CompactFactor {
+            col_ptr,
+            row_idx,
+            val,
+            inv_diag,
             perm,
-            scratch: vec![0.0; n],
+            perm_inv,
+            mid: vec![0.0; n],
+            part: vec![0.0; n],
         })
     }
 
-    /// b ← A⁻¹ b with A = Pᵀ L Lᵀ P.
-    fn solve(&mut self, b: &mut [f64]) {
-        let y = &mut self.scratch;
-        for (yi, &p) in y.iter_mut().zip(&self.perm) {
-            *yi = b[p as usize];
+    fn column(&self, j: usize) -> (&[u32], &[f64]) {
+        let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+        (&self.row_idx[s..e], &self.val[s..e])
+    }
+
+    /// mid ← U⁻¹ P b. Only `b`'s entries from position `first` on (in the factor's order) may
+    /// be nonzero: the pass starts there (a column of A⁻¹ starts deep in the tree).
+    fn forward(&mut self, b: &[f64], first: usize) {
+        for (m, &p) in self.mid.iter_mut().zip(&self.perm) {
+            *m = b[p as usize];
         }
-        let n = y.len();
-        for j in 0..n {
-            // L y = P b, column by column
+        let y = &mut self.mid;
+        for j in first..y.len() {
             let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let yj = y[j] / self.val[s];
-            y[j] = yj;
-            for (&r, &l) in self.row_idx[s + 1..e].iter().zip(&self.val[s + 1..e]) {
+            let yj = y[j];
+            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
                 // SAFETY: `from_faer` checked every row index < n = y.len().
                 unsafe { *y.get_unchecked_mut(r as usize) -= l * yj };
             }
         }
-        for j in (0..n).rev() {
-            // Lᵀ x = y, row by row of Lᵀ
+    }
+
+    /// b ← Pᵀ U⁻ᵀ D⁻¹ mid.
+    fn back(&mut self, b: &mut [f64]) {
+        let y = &mut self.mid;
+        for j in (0..y.len()).rev() {
+            // Row by row of Uᵀ. The rows are sorted, so going backwards the parent (the
+            // smallest row, the value finished last) comes in last: the sum of the other
+            // terms is ready before it and only one product waits on it.
             let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let mut acc = y[j];
-            for (&r, &l) in self.row_idx[s + 1..e].iter().zip(&self.val[s + 1..e]) {
+            let mut acc = y[j] * self.inv_diag[j];
+            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]).rev() {
                 // SAFETY: `from_faer` checked every row index < n = y.len().
                 acc -= l * unsafe { *y.get_unchecked(r as usize) };
             }
-            y[j] = acc / self.val[s];
+            y[j] = acc;
         }
-        for (yi, &p) in y.iter().zip(&self.perm) {
-            b[p as usize] = *yi;
+        for (&m, &p) in self.mid.iter().zip(&self.perm) {
+            b[p as usize] = m;
+        }
+    }
+
+    fn forward_path(&mut self, dof: usize) -> Path {
+        let t = &mut self.part;
+        let mut positions = Vec::new();
+        let mut j = self.perm_inv[dof] as usize;
+        t[j] = 1.0;
+        loop {
+            positions.push(j as u32);
+            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+            let tj = t[j];
+            // Every row of column j is an ancestor of j, so on the path.
+            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
+                // SAFETY: `from_faer` checked every row index < n = t.len().
+                unsafe { *t.get_unchecked_mut(r as usize) -= l * tj };
+            }
+            match self.row_idx[s..e].first() {
+                Some(&parent) => j = parent as usize,
+                None => break,
+            }
+        }
+        let values = positions
+            .iter()
+            .map(|&p| std::mem::take(&mut t[p as usize]) * self.inv_diag[p as usize].sqrt())
+            .collect();
+        Path { positions, values }
+    }
+
+    fn reach(&self, dofs: &[usize]) -> Reach {
+        let mut dofs = dofs.to_vec();
+        dofs.sort_unstable();
+        dofs.dedup();
+        let positions: Vec<u32> = dofs.iter().map(|&d| self.perm_inv[d]).collect();
+        let mut nodes = Vec::new();
+        let mut seen = vec![false; self.perm.len()];
+        for &p in &positions {
+            // Up the tree until a node already collected: the rest of the path is in.
+            let mut j = p as usize;
+            while !seen[j] {
+                seen[j] = true;
+                nodes.push(j as u32);
+                match self.column(j).0.first() {
+                    Some(&parent) => j = parent as usize,
+                    None => break,
+                }
+            }
+        }
+        nodes.sort_unstable();
+        Reach {
+            dofs,
+            positions,
+            nodes,
+        }
+    }
+
+    /// (A⁻¹ b) at the reach's unknowns, given mid = U⁻¹ P b: the back pass on the reach only
+    /// (every row of a column is an ancestor, so the reach is closed under the pass).
+    fn solution_at(&mut self, reach: &Reach, out: &mut [f64]) {
+        let x = &mut self.part;
+        for &j in reach.nodes.iter().rev() {
+            let j = j as usize;
+            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+            let mut acc = self.mid[j] * self.inv_diag[j];
+            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]).rev() {
+                // SAFETY: `from_faer` checked every row index < n = x.len().
+                acc -= l * unsafe { *x.get_unchecked(r as usize) };
+            }
+            x[j] = acc;
+        }
+        for (o, &p) in out.iter_mut().zip(&reach.positions) {
+            *o = x[p as usize];
+        }
+        for &j in &reach.nodes {
+            x[j as usize] = 0.0;
+        }
+    }
+
+    /// mid ← mid − U⁻¹ P q, with q nonzero only at the reach's unknowns (`q[k]` at
+    /// `reach.dofs[k]`): the forward pass on the reach only.
+    fn subtract_forward(&mut self, reach: &Reach, q: &[f64]) {
+        let t = &mut self.part;
+        for (&p, &v) in reach.positions.iter().zip(q) {
+            t[p as usize] = v;
+        }
+        for &j in &reach.nodes {
+            let j = j as usize;
+            let tj = t[j];
+            t[j] = 0.0; // nothing writes to j any more: only descendants do
+            if tj != 0.0 {
+                let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+                for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
+                    // SAFETY: `from_faer` checked every row index < n = t.len().
+                    unsafe { *t.get_unchecked_mut(r as usize) -= l * tj };
+                }
+                self.mid[j] -= tj;
+            }
         }
     }
 }
@@ -319,40 +529,106 @@ impl Cholesky {
                 Default::default(),
             )
             .map_err(|e| format!("matrix is not positive definite ({e:?})"))?;
-        let compact = CompactFactor::from_faer(&symbolic, &values);
+        let factor = CompactFactor::from_faer(&symbolic, &values)?;
         Ok(Cholesky {
-            symbolic,
-            values,
-            work,
             n,
-            compact,
+            factor,
+            factor_len: values.len(),
+            #[cfg(test)]
+            reference: (symbolic, values, work),
         })
     }
 
     /// Overwrites `b` with A⁻¹ b.
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
         debug_assert_eq!(b.len(), self.n);
-        if let Some(compact) = &mut self.compact {
-            compact.solve(b);
-        } else {
-            self.solve_with_faer(b);
-        }
+        self.factor.forward(b, 0);
+        self.factor.back(b);
     }
 
-    /// faer's own solve: the fallback, and the reference the compact solve is tested against.
-    pub fn solve_with_faer(&mut self, b: &mut [f64]) {
+    /// The forward pass from unknown `dof` alone, scaled: D^(-1/2) U⁻¹ P e_dof, so that
+    /// (A⁻¹)_{de} is the dot product of two such vectors. Nonzero only on the path from the
+    /// unknown's position to the root.
+    pub fn forward_path(&mut self, dof: usize) -> Path {
+        self.factor.forward_path(dof)
+    }
+
+    /// (A⁻¹)_{de} from the paths of d and e: the dot product of their common positions.
+    /// Two paths to the root of a tree share exactly a tail, from where they meet to the root.
+    /// Symmetric to the last bit: the entry does not depend on which unknown came first.
+    pub fn inverse_entry(&self, d: &Path, e: &Path) -> f64 {
+        let shared = d
+            .positions
+            .iter()
+            .rev()
+            .zip(e.positions.iter().rev())
+            .take_while(|(pd, pe)| pd == pe)
+            .count();
+        let a = &d.values[d.values.len() - shared..];
+        let b = &e.values[e.values.len() - shared..];
+        // Four partial sums (the tails run to ~1400 terms), in a fixed order.
+        let mut acc = [0.0; 4];
+        let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+        let (ra, rb) = (a4.remainder(), b4.remainder());
+        for (x, y) in a4.zip(b4) {
+            for k in 0..4 {
+                acc[k] += x[k] * y[k];
+            }
+        }
+        for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
+            acc[k] += x * y;
+        }
+        (acc[0] + acc[1]) + (acc[2] + acc[3])
+    }
+
+    /// The reach of `dofs` (any order, repeats allowed), for `solution_at`/`subtract_forward`.
+    pub fn reach(&self, dofs: &[usize]) -> Reach {
+        self.factor.reach(dofs)
+    }
+
+    /// First half of a solve: keeps U⁻¹ P b inside, for `solution_at`, `subtract_forward`
+    /// and `finish_solve`.
+    pub fn start_solve(&mut self, b: &[f64]) {
+        debug_assert_eq!(b.len(), self.n);
+        self.factor.forward(b, 0);
+    }
+
+    /// (A⁻¹ b') at the reach's unknowns, `out[k]` at `reach.dofs()[k]`, where b' is the
+    /// right-hand side as it stands (after any `subtract_forward`).
+    pub fn solution_at(&mut self, reach: &Reach, out: &mut [f64]) {
+        debug_assert_eq!(out.len(), reach.dofs.len());
+        self.factor.solution_at(reach, out);
+    }
+
+    /// Subtracts q from the right-hand side of the started solve, q nonzero only at the
+    /// reach's unknowns (`q[k]` at `reach.dofs()[k]`).
+    pub fn subtract_forward(&mut self, reach: &Reach, q: &[f64]) {
+        debug_assert_eq!(q.len(), reach.dofs.len());
+        self.factor.subtract_forward(reach, q);
+    }
+
+    /// Second half of the started solve: `b` ← A⁻¹ b'.
+    pub fn finish_solve(&mut self, b: &mut [f64]) {
+        debug_assert_eq!(b.len(), self.n);
+        self.factor.back(b);
+    }
+
+    /// faer's own solve: the reference the compact passes are tested against.
+    #[cfg(test)]
+    fn solve_with_faer(&mut self, b: &mut [f64]) {
+        let (symbolic, values, work) = &mut self.reference;
         let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
-        LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+        LltRef::new(symbolic, values).solve_in_place_with_conj(
             Conj::No,
             rhs,
             Par::Seq,
-            MemStack::new(&mut self.work),
+            MemStack::new(work),
         );
     }
 
     /// Number of stored values of the factor L (a measure of the cost of one solve).
     pub fn factor_len(&self) -> usize {
-        self.values.len()
+        self.factor_len
     }
 }
 
@@ -378,7 +654,6 @@ mod tests {
         let mut b = vec![0.0; n];
         csr.mul_add(&x, &mut b);
         let mut chol = Cholesky::new(&csr).unwrap();
-        assert!(chol.compact.is_some());
         let mut b_faer = b.clone();
         chol.solve_in_place(&mut b);
         chol.solve_with_faer(&mut b_faer);
@@ -386,6 +661,94 @@ mod tests {
             assert!((b[i] - x[i]).abs() < 1e-12);
             assert!((b[i] - b_faer[i]).abs() < 1e-13);
         }
+    }
+
+    /// A shifted Laplacian on a side × side grid: SPD, and AMD reorders it thoroughly.
+    fn grid_laplacian(side: usize) -> Assembly {
+        let n = side * side;
+        let mut a = Assembly::new(n);
+        for i in 0..side {
+            for j in 0..side {
+                let k = i * side + j;
+                a.add(k, k, 4.5 + 0.01 * k as f64);
+                for (di, dj) in [(0, 1), (1, 0)] {
+                    if i + di < side && j + dj < side {
+                        let m = (i + di) * side + j + dj;
+                        a.add(k, m, -1.0);
+                        a.add(m, k, -1.0);
+                    }
+                }
+            }
+        }
+        a
+    }
+
+    /// Entries of A⁻¹ from forward paths equal faer's full solves, both ways round.
+    #[test]
+    fn inverse_entries_equal_full_solves() {
+        let n = 81;
+        let a = grid_laplacian(9);
+        let mut chol = Cholesky::new(&a.to_csr()).unwrap();
+        let perm = &chol.factor.perm;
+        assert!(perm.iter().enumerate().any(|(k, &p)| p as usize != k));
+        let paths: Vec<Path> = (0..n).map(|d| chol.forward_path(d)).collect();
+        assert!(
+            chol.factor.part.iter().all(|&v| v == 0.0),
+            "work vector left clean"
+        );
+        for e in 0..n {
+            let mut column = vec![0.0; n];
+            column[e] = 1.0;
+            chol.solve_with_faer(&mut column);
+            for d in 0..n {
+                let entry = chol.inverse_entry(&paths[d], &paths[e]);
+                assert!((entry - column[d]).abs() < 1e-14, "({d}, {e})");
+                assert_eq!(entry, chol.inverse_entry(&paths[e], &paths[d]));
+            }
+        }
+    }
+
+    /// Reading a few unknowns of a solution and subtracting a sparse right-hand side through
+    /// the reach gives what whole solves give.
+    #[test]
+    fn passes_on_a_reach_equal_whole_solves() {
+        let a = grid_laplacian(9);
+        let n = 81;
+        let mut chol = Cholesky::new(&a.to_csr()).unwrap();
+        let dofs = [40, 3, 77, 41, 3];
+        let reach = chol.reach(&dofs);
+        assert_eq!(reach.dofs(), &[3, 40, 41, 77]);
+        assert!(
+            reach.nodes.len() < n,
+            "a reach this small must not cover the grid"
+        );
+        let b: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).sin()).collect();
+        let q = [0.5, -1.0, 2.0, 0.25];
+        let mut expected = b.clone();
+        chol.solve_with_faer(&mut expected);
+        chol.start_solve(&b);
+        let mut at = [0.0; 4];
+        chol.solution_at(&reach, &mut at);
+        for (k, &d) in reach.dofs().iter().enumerate() {
+            assert!((at[k] - expected[d]).abs() < 1e-14, "unknown {d}");
+        }
+        chol.subtract_forward(&reach, &q);
+        let mut x = vec![0.0; n];
+        chol.finish_solve(&mut x);
+        let mut expected = b.clone();
+        for (k, &d) in reach.dofs().iter().enumerate() {
+            expected[d] -= q[k];
+        }
+        chol.solve_with_faer(&mut expected);
+        for i in 0..n {
+            assert!((x[i] - expected[i]).abs() < 1e-14, "row {i}");
+        }
+        // The work vector is left clean: a second use gives the same answer.
+        chol.start_solve(&b);
+        chol.subtract_forward(&reach, &q);
+        let mut again = vec![0.0; n];
+        chol.finish_solve(&mut again);
+        assert_eq!(x, again);
     }
 
     #[test]
@@ -402,7 +765,8 @@ mod tests {
         a.to_csr().mul_add(&u, &mut expected);
         b.to_csr().mul_add(&w, &mut expected);
         let mut got = vec![0.0; n];
-        CsrPair::new(&a, &b).mul_add(&u, &w, &mut got);
+        let uw: Vec<[f64; 2]> = u.iter().zip(&w).map(|(&u, &w)| [u, w]).collect();
+        CsrPair::new(&a, &b).mul_add(&uw, &mut got);
         for i in 0..n {
             assert!((got[i] - expected[i]).abs() < 1e-14);
         }

@@ -218,6 +218,7 @@ pub struct System {
 struct Scratch {
     ym: Vec<f64>,
     yc: Vec<f64>,
+    uw: Vec<[f64; 2]>,
     rhs: Vec<f64>,
 }
 
@@ -357,11 +358,21 @@ impl Model {
 
     /// y += M u + C w for the whole system at these contacts: the track/deck in one sparse
     /// pass, the vehicles' dense blocks, and the moving wheel terms.
-    fn mass_damping_mul_add(&self, contacts: &[Contact], u: &[f64], w: &[f64], y: &mut [f64]) {
+    /// `uw` is scratch for the track parts of u and w read in pairs.
+    fn mass_damping_mul_add(
+        &self,
+        contacts: &[Contact],
+        u: &[f64],
+        w: &[f64],
+        uw: &mut Vec<[f64; 2]>,
+        y: &mut [f64],
+    ) {
         let (ut, uv) = u.split_at(self.n_t);
         let (wt, wv) = w.split_at(self.n_t);
         let (yt, yv) = y.split_at_mut(self.n_t);
-        self.mc_t.mul_add(ut, wt, yt);
+        uw.clear();
+        uw.extend(ut.iter().zip(wt).map(|(&u, &w)| [u, w]));
+        self.mc_t.mul_add(uw, yt);
         let b = self.train.block;
         let (m, c) = (&self.train.m, &self.train.c);
         for j in 0..self.train.n_vehicles {
@@ -492,6 +503,7 @@ impl System {
             scratch: Scratch {
                 ym: vec![0.0; n],
                 yc: vec![0.0; n],
+                uw: Vec::with_capacity(n),
                 rhs: vec![0.0; n],
             },
             model,
@@ -639,13 +651,13 @@ impl System {
         &self.model.frequencies_hz
     }
 
-    /// Stored values of the track factor and sparse solves spent on contact columns so far
-    /// (for the benchmark's floor).
+    /// Stored values of the track factor, and forward paths computed so far for the DOFs
+    /// under the wheels (for the benchmark's accounting).
     pub fn solver_stats(&self) -> (usize, u64) {
         self.solvers.last().map_or((0, 0), |s| {
             (
                 s.solver.factor_len(),
-                self.solvers.iter().map(|s| s.solver.column_solves).sum(),
+                self.solvers.iter().map(|s| s.solver.path_solves).sum(),
             )
         })
     }
@@ -660,8 +672,13 @@ impl System {
         let contacts =
             self.model
                 .contacts(self.state.front_x, self.state.speed, 0.0, self.state.time)?;
-        self.model
-            .mass_damping_mul_add(&contacts, &self.state.x, &self.state.v, &mut y);
+        self.model.mass_damping_mul_add(
+            &contacts,
+            &self.state.x,
+            &self.state.v,
+            &mut self.scratch.uw,
+            &mut y,
+        );
         let n_t = self.model.n_t;
         self.solvers[i].solver.solve_track(&mut y[..n_t]);
         Ok(y[0])
@@ -700,10 +717,10 @@ fn step(
     }
     let accel_now = if s.speed > 0.0 { accel } else { 0.0 };
     let contacts = model.contacts(s.front_x, s.speed, accel_now, t)?;
-    let Scratch { ym, yc, rhs } = scratch;
+    let Scratch { ym, yc, uw, rhs } = scratch;
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
     model.forces(&contacts, true, rhs);
-    model.mass_damping_mul_add(&contacts, ym, yc, rhs);
+    model.mass_damping_mul_add(&contacts, ym, yc, uw, rhs);
     // The known part of the wheelset's convective acceleration, 2v N′ẋ (ẋ = a1 X − yc).
     for (axle, c) in model.train.axles.iter().zip(&contacts) {
         if axle.m != 0.0 {
