@@ -97,8 +97,10 @@ pub const LONG_WINDOW_SPEEDS: [f64; 1] = [220.0];
 
 /// Sweeps advance the train this far per Newmark step [m].
 pub const DISTANCE_PER_STEP: f64 = 0.12;
-/// ... but take no step longer than this [s] (low speeds).
-pub const DT_MAX: f64 = 4e-3;
+/// ... but take no step longer than this [s] (below 216 km/h). The deck accelerations set it:
+/// against dt = 1e-3 s, 2e-3 s stays within 0.3 % on every envelope from 60 to 190 km/h, while
+/// 2.5e-3 s is 6 % high on deck_a_max at 150 km/h and 4e-3 s 18 % high at 60 km/h.
+pub const DT_MAX: f64 = 2e-3;
 /// Time histories keep the FMU's converged default step [s].
 pub const DT_HISTORY: f64 = 1e-3;
 /// Communication step of the time histories [s].
@@ -391,7 +393,8 @@ mod tests {
         assert!((sweep_dt(220.0) - 0.12 / (220.0 / 3.6)).abs() < 1e-15);
         assert!((sweep_dt(300.0) - 1.44e-3).abs() < 1e-15);
         assert_eq!(sweep_dt(60.0), DT_MAX);
-        assert_eq!(sweep_dt(100.0), DT_MAX);
+        assert_eq!(sweep_dt(150.0), DT_MAX);
+        assert!(sweep_dt(217.0) < DT_MAX && sweep_dt(215.0) == DT_MAX);
     }
 
     #[test]

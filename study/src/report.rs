@@ -9,8 +9,8 @@ use std::time::Duration;
 use crate::execute::Outcome;
 use crate::outputs::peak;
 use crate::plan::{
-    BRIDGES, Bridge, DISTANCE_PER_STEP, DT_HISTORY, DT_MAX, Geometry, HISTORY_STEP, LATERAL_SPEEDS,
-    Purpose, Roughness, SEED_SPEEDS, SWEEP_STEP_TARGET, Scope,
+    BRIDGES, Bridge, DISTANCE_PER_STEP, DT_HISTORY, DT_MAX, Geometry, HISTORY_SPEEDS, HISTORY_STEP,
+    LATERAL_SPEEDS, Purpose, Roughness, SEED_SPEEDS, SWEEP_STEP_TARGET, Scope,
 };
 use crate::stats::{Case, CaseKey, Summary, case};
 
@@ -314,13 +314,15 @@ impl Report<'_> {
         self.line(&format!(
             "- Time step of the sweeps: a constant distance per step, dt = {DISTANCE_PER_STEP} m / v \
              (v in m/s), at most {DT_MAX} s: {:.3e} s at 220 km/h, {:.3e} s at 300 km/h, {DT_MAX} s up \
-             to 108 km/h. The FMU's default dt = 1e-3 s is converged (halving dt and l_re changes \
-             the 220 km/h peaks by 0.03 %) and dt = 2e-3 s stays within 0.2 % at 220 km/h. \
-             At the {DT_MAX} s cap the displacement envelopes stay within 0.03 % of dt = 1e-3 s \
-             (measured at 60 km/h) but `deck_a_max` is up to ~20 % high (0.080 against \
-             0.067 m/s² at 60 km/h): read the low-speed deck accelerations as upper bounds; {}",
+             to {:.0} km/h. The FMU's default dt = 1e-3 s is converged (halving dt and l_re changes \
+             the 220 km/h peaks by 0.03 %). The cap comes from the deck accelerations: on the seed \
+             bridge, smooth track, dt = 2e-3 s stays within 0.3 % of dt = 1e-3 s on every envelope \
+             at 60, 100, 120, 150 and 190 km/h, while 2.5e-3 s is 6 % high on `deck_a_max` at \
+             150 km/h and 4e-3 s is 18 % high at 60 km/h (measured with the FMU through the \
+             master). In this study, against the time histories at dt = {DT_HISTORY} s: {}",
             crate::plan::sweep_dt(220.0),
             crate::plan::sweep_dt(300.0),
+            DISTANCE_PER_STEP / DT_MAX * 3.6,
             self.dt_check()
         ));
         self.line(&format!(
@@ -343,32 +345,38 @@ impl Report<'_> {
 
     /// The 220 km/h smooth crossing of the seed bridge at dt = 1e-3 (history) and at the
     /// sweep's dt, compared.
+    /// The smooth sweep runs of the seed bridge against the time histories at the same speeds
+    /// (the same crossing at the FMU's default dt).
     fn dt_check(&self) -> String {
         let outcomes = self.inputs.outcomes;
-        let find = |purpose: Purpose| {
+        let find = |purpose: Purpose, speed: f64| {
             outcomes.iter().find(|o| {
                 o.run.purpose == purpose
                     && o.run.bridge.key == BRIDGES[0].key
-                    && o.run.speed == 220.0
+                    && o.run.speed == speed
                     && o.run.roughness == Roughness::Smooth
             })
         };
-        match (find(Purpose::History), find(Purpose::Sweep)) {
-            (Some(fine), Some(coarse)) => {
-                let rel = |a: f64, b: f64| (b - a) / a * 100.0;
-                format!(
-                    "in this study the 220 km/h smooth crossing of the seed bridge at dt = {} s \
-                     and at dt = {:.3e} s differs by {:+.2} % in deck_w_max, {:+.2} % in rail_w_max, \
-                     {:+.2} % in deck_a_max and {:+.2} % in car_a_max.",
-                    fine.run.dt,
+        let rel = |a: f64, b: f64| (b - a) / a * 100.0;
+        let pairs: Vec<String> = HISTORY_SPEEDS
+            .iter()
+            .filter_map(|&speed| {
+                let (fine, coarse) = (find(Purpose::History, speed)?, find(Purpose::Sweep, speed)?);
+                Some(format!(
+                    "at {speed} km/h, dt = {:.3e} s differs by {:+.2} % in deck_w_max, {:+.2} % in \
+                     rail_w_max, {:+.2} % in deck_a_max and {:+.2} % in car_a_max",
                     coarse.run.dt,
                     rel(fine.envelope.deck_w_max, coarse.envelope.deck_w_max),
                     rel(fine.envelope.rail_w_max, coarse.envelope.rail_w_max),
                     rel(fine.envelope.deck_a_max, coarse.envelope.deck_a_max),
                     rel(fine.envelope.car_a_max, coarse.envelope.car_a_max),
-                )
-            }
-            _ => "(the 220 km/h pair to compare was not run).".into(),
+                ))
+            })
+            .collect();
+        if pairs.is_empty() {
+            "(no time history to compare with was run).".into()
+        } else {
+            format!("{}.", pairs.join("; "))
         }
     }
 
