@@ -557,13 +557,20 @@ impl Cholesky {
     /// Two paths to the root of a tree share exactly a tail, from where they meet to the root.
     /// Symmetric to the last bit: the entry does not depend on which unknown came first.
     pub fn inverse_entry(&self, d: &Path, e: &Path) -> f64 {
-        let shared = d
-            .positions
-            .iter()
-            .rev()
-            .zip(e.positions.iter().rev())
-            .take_while(|(pd, pe)| pd == pe)
-            .count();
+        // Once the paths have met they agree to the root: the length of the shared tail is
+        // found by bisection on "the k-th position from the end agrees".
+        let (pd, pe) = (&d.positions, &e.positions);
+        let agrees = |k: usize| pd[pd.len() - k] == pe[pe.len() - k];
+        let (mut lo, mut hi) = (0, pd.len().min(pe.len())); // agrees(lo) (or lo = 0); hi bounds
+        while lo < hi {
+            let mid = (lo + hi).div_ceil(2);
+            if agrees(mid) {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        let shared = lo;
         let a = &d.values[d.values.len() - shared..];
         let b = &e.values[e.values.len() - shared..];
         // Four partial sums (the tails run to ~1400 terms), in a fixed order.
