@@ -343,8 +343,6 @@ impl Report<'_> {
         self.line("");
     }
 
-    /// The 220 km/h smooth crossing of the seed bridge at dt = 1e-3 (history) and at the
-    /// sweep's dt, compared.
     /// The smooth sweep runs of the seed bridge against the time histories at the same speeds
     /// (the same crossing at the FMU's default dt).
     fn dt_check(&self) -> String {

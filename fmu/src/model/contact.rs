@@ -66,12 +66,14 @@ pub struct ContactSolver {
     block: usize,
     n_vehicles: usize,
     /// The DOFs under the wheels at the last step and their reach (they change only when a
-    /// wheel enters a new element), with the forward path of each DOF and the entries of
-    /// A_tt⁻¹ between them (`gram[a * len + b]` for `reach.dofs()[a]`, `[b]`).
+    /// wheel enters a new element).
     reach: Reach,
-    /// Paths by DOF, with the step each was last used: the axles behind use the front axle's.
+    /// Paths by DOF, with the change of DOFs at which each was last used: the axles behind
+    /// use the front axle's.
     paths: HashMap<usize, (Path, u64)>,
     tick: u64,
+    /// The entries of A_tt⁻¹ between the DOFs under the wheels: `gram[a * len + b]` for
+    /// `reach.dofs()[a]` and `reach.dofs()[b]`.
     gram: Vec<f64>,
     /// Forward paths computed so far (for the benchmark's accounting).
     pub path_solves: u64,
@@ -171,15 +173,14 @@ impl ContactSolver {
             self.a_tt.solve_in_place(rt);
             return Ok(());
         }
-        let dofs: Vec<usize> = active
+        let mut under_wheels: Vec<usize> = active
             .iter()
             .flat_map(|c| c.n.entries().chain(c.r1.entries()).chain(c.r2.entries()))
             .map(|(d, _)| d)
             .collect();
-        let mut sorted = dofs;
-        sorted.sort_unstable();
-        sorted.dedup();
-        self.move_to(&sorted);
+        under_wheels.sort_unstable();
+        under_wheels.dedup();
+        self.move_to(&under_wheels);
         let dofs = self.reach.dofs();
         let len = dofs.len();
         // Every DOF of these couplings is in `dofs`: it was built from them above.

@@ -244,10 +244,7 @@ pub struct Cholesky {
 /// chain of dependent columns and its speed is the latency of one link: a unit diagonal keeps
 /// the division (or even a multiplication) out of that chain.
 struct CompactFactor {
-    col_ptr: Vec<u32>,
-    row_idx: Vec<u32>,
-    val: Vec<f64>,
-    inv_diag: Vec<f64>,
+    u: UnitFactor,
     perm: Vec<u32>,
     /// Position of each original unknown in the factor's order (the inverse of `perm`).
     perm_inv: Vec<u32>,
@@ -255,6 +252,64 @@ struct CompactFactor {
     mid: Vec<f64>,
     /// Work for the passes restricted to a reach; zero outside them.
     part: Vec<f64>,
+}
+
+/// U (by columns, below the diagonal) and D⁻¹: the arithmetic every pass shares, one column
+/// at a time.
+struct UnitFactor {
+    col_ptr: Vec<u32>,
+    row_idx: Vec<u32>,
+    val: Vec<f64>,
+    inv_diag: Vec<f64>,
+}
+
+impl UnitFactor {
+    fn n(&self) -> usize {
+        self.inv_diag.len()
+    }
+
+    #[inline(always)]
+    fn column(&self, j: usize) -> (&[u32], &[f64]) {
+        let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
+        (&self.row_idx[s..e], &self.val[s..e])
+    }
+
+    /// j's parent in the elimination tree: the first (smallest) row of its column.
+    fn parent(&self, j: usize) -> Option<usize> {
+        self.column(j).0.first().map(|&r| r as usize)
+    }
+
+    /// The forward pass's step at column j: t_r −= U_rj t_j for the rows r of the column.
+    ///
+    /// # Safety
+    /// `t.len()` must be at least n (the passes give it `mid` or `part`, both of length n).
+    #[inline(always)]
+    unsafe fn scatter(&self, j: usize, t_j: f64, t: &mut [f64]) {
+        debug_assert!(t.len() >= self.n());
+        let (rows, vals) = self.column(j);
+        for (&r, &l) in rows.iter().zip(vals) {
+            // SAFETY: `from_faer` checked every row index < n, and t.len() >= n.
+            unsafe { *t.get_unchecked_mut(r as usize) -= l * t_j };
+        }
+    }
+
+    /// The back pass's value at j, x_j = y_j / D_j − Σ_r U_rj x_r, from the x of j's
+    /// ancestors (already in `x`). The rows are sorted, so going backwards the parent (the
+    /// value finished last) comes in last: the sum of the other terms is ready before it.
+    ///
+    /// # Safety
+    /// `x.len()` must be at least n (as for `scatter`).
+    #[inline(always)]
+    unsafe fn back_value(&self, j: usize, y_j: f64, x: &[f64]) -> f64 {
+        debug_assert!(x.len() >= self.n());
+        let (rows, vals) = self.column(j);
+        let mut acc = y_j * self.inv_diag[j];
+        for (&r, &l) in rows.iter().zip(vals).rev() {
+            // SAFETY: `from_faer` checked every row index < n, and x.len() >= n.
+            acc -= l * unsafe { *x.get_unchecked(r as usize) };
+        }
+        acc
+    }
 }
 
 /// Some unknowns of a factored system and every ancestor of theirs in the elimination tree:
@@ -336,10 +391,12 @@ impl CompactFactor {
             col_ptr.push(row_idx.len() as u32);
         }
         Ok(CompactFactor {
-            col_ptr,
-            row_idx,
-            val,
-            inv_diag,
+            u: UnitFactor {
+                col_ptr,
+                row_idx,
+                val,
+                inv_diag,
+            },
             perm,
             perm_inv,
             mid: vec![0.0; n],
@@ -347,42 +404,24 @@ impl CompactFactor {
         })
     }
 
-    fn column(&self, j: usize) -> (&[u32], &[f64]) {
-        let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-        (&self.row_idx[s..e], &self.val[s..e])
-    }
-
-    /// mid ← U⁻¹ P b. Only `b`'s entries from position `first` on (in the factor's order) may
-    /// be nonzero: the pass starts there (a column of A⁻¹ starts deep in the tree).
-    fn forward(&mut self, b: &[f64], first: usize) {
+    /// mid ← U⁻¹ P b.
+    fn forward(&mut self, b: &[f64]) {
         for (m, &p) in self.mid.iter_mut().zip(&self.perm) {
             *m = b[p as usize];
         }
-        let y = &mut self.mid;
-        for j in first..y.len() {
-            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let yj = y[j];
-            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
-                // SAFETY: `from_faer` checked every row index < n = y.len().
-                unsafe { *y.get_unchecked_mut(r as usize) -= l * yj };
-            }
+        let (u, y) = (&self.u, &mut self.mid);
+        for j in 0..y.len() {
+            // SAFETY: mid has length n.
+            unsafe { u.scatter(j, y[j], y) };
         }
     }
 
     /// b ← Pᵀ U⁻ᵀ D⁻¹ mid.
     fn back(&mut self, b: &mut [f64]) {
-        let y = &mut self.mid;
+        let (u, y) = (&self.u, &mut self.mid);
         for j in (0..y.len()).rev() {
-            // Row by row of Uᵀ. The rows are sorted, so going backwards the parent (the
-            // smallest row, the value finished last) comes in last: the sum of the other
-            // terms is ready before it and only one product waits on it.
-            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let mut acc = y[j] * self.inv_diag[j];
-            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]).rev() {
-                // SAFETY: `from_faer` checked every row index < n = y.len().
-                acc -= l * unsafe { *y.get_unchecked(r as usize) };
-            }
-            y[j] = acc;
+            // SAFETY: mid has length n.
+            y[j] = unsafe { u.back_value(j, y[j], y) };
         }
         for (&m, &p) in self.mid.iter().zip(&self.perm) {
             b[p as usize] = m;
@@ -395,22 +434,18 @@ impl CompactFactor {
         let mut j = self.perm_inv[dof] as usize;
         t[j] = 1.0;
         loop {
-            positions.push(j as u32);
-            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let tj = t[j];
             // Every row of column j is an ancestor of j, so on the path.
-            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
-                // SAFETY: `from_faer` checked every row index < n = t.len().
-                unsafe { *t.get_unchecked_mut(r as usize) -= l * tj };
-            }
-            match self.row_idx[s..e].first() {
-                Some(&parent) => j = parent as usize,
+            positions.push(j as u32);
+            // SAFETY: part has length n.
+            unsafe { self.u.scatter(j, t[j], t) };
+            match self.u.parent(j) {
+                Some(parent) => j = parent,
                 None => break,
             }
         }
         let values = positions
             .iter()
-            .map(|&p| std::mem::take(&mut t[p as usize]) * self.inv_diag[p as usize].sqrt())
+            .map(|&p| std::mem::take(&mut t[p as usize]) * self.u.inv_diag[p as usize].sqrt())
             .collect();
         Path { positions, values }
     }
@@ -424,14 +459,11 @@ impl CompactFactor {
         let mut seen = vec![false; self.perm.len()];
         for &p in &positions {
             // Up the tree until a node already collected: the rest of the path is in.
-            let mut j = p as usize;
-            while !seen[j] {
-                seen[j] = true;
-                nodes.push(j as u32);
-                match self.column(j).0.first() {
-                    Some(&parent) => j = parent as usize,
-                    None => break,
-                }
+            let mut j = Some(p as usize);
+            while let Some(k) = j.filter(|&k| !seen[k]) {
+                seen[k] = true;
+                nodes.push(k as u32);
+                j = self.u.parent(k);
             }
         }
         nodes.sort_unstable();
@@ -448,13 +480,8 @@ impl CompactFactor {
         let x = &mut self.part;
         for &j in reach.nodes.iter().rev() {
             let j = j as usize;
-            let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-            let mut acc = self.mid[j] * self.inv_diag[j];
-            for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]).rev() {
-                // SAFETY: `from_faer` checked every row index < n = x.len().
-                acc -= l * unsafe { *x.get_unchecked(r as usize) };
-            }
-            x[j] = acc;
+            // SAFETY: part has length n.
+            x[j] = unsafe { self.u.back_value(j, self.mid[j], x) };
         }
         for (o, &p) in out.iter_mut().zip(&reach.positions) {
             *o = x[p as usize];
@@ -473,15 +500,11 @@ impl CompactFactor {
         }
         for &j in &reach.nodes {
             let j = j as usize;
-            let tj = t[j];
-            t[j] = 0.0; // nothing writes to j any more: only descendants do
-            if tj != 0.0 {
-                let (s, e) = (self.col_ptr[j] as usize, self.col_ptr[j + 1] as usize);
-                for (&r, &l) in self.row_idx[s..e].iter().zip(&self.val[s..e]) {
-                    // SAFETY: `from_faer` checked every row index < n = t.len().
-                    unsafe { *t.get_unchecked_mut(r as usize) -= l * tj };
-                }
-                self.mid[j] -= tj;
+            let t_j = std::mem::take(&mut t[j]); // nothing writes to j any more: only descendants do
+            if t_j != 0.0 {
+                // SAFETY: part has length n.
+                unsafe { self.u.scatter(j, t_j, t) };
+                self.mid[j] -= t_j;
             }
         }
     }
@@ -542,7 +565,7 @@ impl Cholesky {
     /// Overwrites `b` with A⁻¹ b.
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
         debug_assert_eq!(b.len(), self.n);
-        self.factor.forward(b, 0);
+        self.factor.forward(b);
         self.factor.back(b);
     }
 
@@ -597,7 +620,7 @@ impl Cholesky {
     /// and `finish_solve`.
     pub fn start_solve(&mut self, b: &[f64]) {
         debug_assert_eq!(b.len(), self.n);
-        self.factor.forward(b, 0);
+        self.factor.forward(b);
     }
 
     /// (A⁻¹ b') at the reach's unknowns, `out[k]` at `reach.dofs()[k]`, where b' is the
