@@ -6,6 +6,7 @@
 use super::beam;
 use super::sparse::{Assembly, Cholesky};
 use faer::{Mat, Side};
+use std::sync::{Arc, Mutex};
 
 /// A sparse row vector of at most four entries: the shape functions of one element evaluated at
 /// a point, on the global DOFs of that element (constrained DOFs left out).
@@ -214,8 +215,30 @@ impl Deck {
         self.mesh.shape_at(xm)
     }
 
-    /// The `count` lowest natural circular frequencies [rad/s] of the deck alone.
+    /// The `count` lowest natural circular frequencies [rad/s] of the deck alone, solved once
+    /// per process for each deck (`Solved`).
     pub fn circular_frequencies(&self, count: usize) -> Result<Vec<f64>, String> {
+        let key = (self.key(), count as u64);
+        if let Some(w) = lock(&FREQUENCIES).get(&key) {
+            return Ok(w.to_vec());
+        }
+        let w = Arc::new(self.solve_frequencies(count)?);
+        lock(&FREQUENCIES).put(key, w.clone(), w.len());
+        Ok(w.to_vec())
+    }
+
+    /// Everything the deck's eigensolutions depend on, bit for bit: its elements (position,
+    /// length, DOFs counted from the deck's first), EI and m.
+    fn key(&self) -> Vec<u64> {
+        let mut key = vec![self.ei.to_bits(), self.m.to_bits()];
+        for e in &self.mesh.elements {
+            key.extend([e.x0.to_bits(), e.l.to_bits()]);
+            key.extend((e.dofs).map(|d| d.map_or(u64::MAX, |d| (d - self.first_dof) as u64)));
+        }
+        key
+    }
+
+    fn solve_frequencies(&self, count: usize) -> Result<Vec<f64>, String> {
         let shift = |i: usize| i - self.first_dof;
         let n = self.n_dofs;
         let mut ma = Assembly::new(n);
@@ -233,11 +256,72 @@ impl Deck {
 /// Circular frequencies [rad/s], mode shapes (columns), mass and stiffness, all dense.
 pub type DeckModes = (Vec<f64>, Mat<f64>, Mat<f64>, Mat<f64>);
 
+/// The eigensolutions of the decks this process has solved, for the next system built on the
+/// same deck: an assessment builds one deck for each of its crossings, and the deck's dense
+/// eigensolution costs more than a whole crossing. A hit hands back exactly what solving again
+/// would give (the key is everything the solution depends on), so no result changes. Bounded
+/// in size; the least recently used deck goes first.
+struct Solved<T> {
+    /// (key, solution, its size in f64 values), most recently used last.
+    entries: Vec<((Vec<u64>, u64), Arc<T>, usize)>,
+}
+
+/// What `Solved` keeps in all, in f64 values (64 MiB): the dense modes of eight decks of
+/// a thousand DOFs, or of every variant of every bridge of an assessment.
+const SOLVED_CAPACITY: usize = 8 << 20;
+
+impl<T> Solved<T> {
+    const fn new() -> Self {
+        Solved {
+            entries: Vec::new(),
+        }
+    }
+
+    fn get(&mut self, key: &(Vec<u64>, u64)) -> Option<Arc<T>> {
+        let i = self.entries.iter().position(|(k, _, _)| k == key)?;
+        let entry = self.entries.remove(i);
+        let hit = entry.1.clone();
+        self.entries.push(entry);
+        Some(hit)
+    }
+
+    fn put(&mut self, key: (Vec<u64>, u64), value: Arc<T>, size: usize) {
+        if size > SOLVED_CAPACITY {
+            return;
+        }
+        self.entries.retain(|(k, _, _)| *k != key);
+        while self.entries.iter().map(|e| e.2).sum::<usize>() + size > SOLVED_CAPACITY {
+            self.entries.remove(0);
+        }
+        self.entries.push((key, value, size));
+    }
+}
+
+static MODES: Mutex<Solved<DeckModes>> = Mutex::new(Solved::new());
+static FREQUENCIES: Mutex<Solved<Vec<f64>>> = Mutex::new(Solved::new());
+
+/// A cache's lock. A thread that panicked while holding it left it whole (every change to
+/// `Solved` is a single push, remove or retain), so a poisoned lock is still good to use.
+fn lock<T>(cache: &Mutex<Solved<T>>) -> std::sync::MutexGuard<'_, Solved<T>> {
+    cache.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 impl Deck {
     /// Every natural mode of the deck alone, dense: circular frequencies [rad/s] ascending and
     /// M-orthonormal mode shapes (columns, on the deck's DOFs counted from `first_dof`), with
-    /// the deck's mass and stiffness as dense matrices on the same DOFs.
-    pub fn all_modes(&self) -> Result<DeckModes, String> {
+    /// the deck's mass and stiffness as dense matrices on the same DOFs. Solved once per
+    /// process for each deck (`Solved`).
+    pub fn all_modes(&self) -> Result<Arc<DeckModes>, String> {
+        let key = (self.key(), 0);
+        if let Some(modes) = lock(&MODES).get(&key) {
+            return Ok(modes);
+        }
+        let modes = Arc::new(self.solve_all_modes()?);
+        lock(&MODES).put(key, modes.clone(), 3 * self.n_dofs * self.n_dofs);
+        Ok(modes)
+    }
+
+    fn solve_all_modes(&self) -> Result<DeckModes, String> {
         let n = self.n_dofs;
         let mut m = Mat::<f64>::zeros(n, n);
         let mut k = Mat::<f64>::zeros(n, n);

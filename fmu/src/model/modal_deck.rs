@@ -19,13 +19,18 @@ pub struct ModalDeck {
     n: usize,
     /// Kept modes.
     r: usize,
-    /// Mode shapes, M-orthonormal, row-major: row i holds φ_1(i) … φ_r(i).
+    /// Mode shapes, M-orthonormal, column-major: φ_j on every DOF at `phi[j n .. (j + 1) n]`,
+    /// so that both products of a step read it contiguously.
     phi: Vec<f64>,
     omega2: Vec<f64>,
     /// Modal damping coefficient per mode, 2ξ_i ω_i.
     damping: Vec<f64>,
     /// The deck's stiffness factored, for the static part of the modes left out.
     stiffness: Cholesky,
+    /// The products with Φ in 256-bit registers (`Products`), chosen once at run time.
+    products: Products,
+    /// Scratch of the modes' size: the modal loads, then the static correction's weights.
+    p: Vec<f64>,
 }
 
 /// The modal state: q, q̇, q̈ of the kept modes, one after the other (3r values).
@@ -51,9 +56,9 @@ impl ModalDeck {
             .max(1)
             .min(n);
         let mut phi = vec![0.0; n * r];
-        for i in 0..n {
-            for j in 0..r {
-                phi[i * r + j] = shapes[(i, j)];
+        for j in 0..r {
+            for i in 0..n {
+                phi[j * n + i] = shapes[(i, j)];
             }
         }
         let omega2 = omega[..r].iter().map(|w| w * w).collect();
@@ -75,6 +80,8 @@ impl ModalDeck {
             omega2,
             damping,
             stiffness: Cholesky::new(&stiffness.to_csr())?,
+            products: Products::detect(),
+            p: vec![0.0; r],
         })
     }
 
@@ -86,7 +93,7 @@ impl ModalDeck {
     pub fn statics(&self, f: &[f64]) -> ModalState {
         let mut state = vec![0.0; 3 * self.r];
         let mut p = vec![0.0; self.r];
-        self.project(f, &mut p);
+        self.products.project(&self.phi, self.n, f, &mut p);
         for j in 0..self.r {
             state[j] = p[j] / self.omega2[j];
         }
@@ -104,29 +111,12 @@ impl ModalDeck {
         })
     }
 
-    /// p = Φᵀ f, over the nonzero loads only (a few per axle).
-    fn project(&self, f: &[f64], p: &mut [f64]) {
-        p.fill(0.0);
-        for (i, &fi) in f.iter().enumerate() {
-            if fi != 0.0 {
-                let row = &self.phi[i * self.r..(i + 1) * self.r];
-                for (pj, &phij) in p.iter_mut().zip(row) {
-                    *pj += fi * phij;
-                }
-            }
-        }
-    }
-
-    /// y = Φ z on every deck DOF.
-    fn expand(&self, z: &[f64], y: &mut [f64]) {
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = dot(&self.phi[i * self.r..(i + 1) * self.r], z);
-        }
-    }
-
     /// v = Φ q̇ of the modal state `state` (a step leaves v alone: nothing in it reads v).
     pub fn velocities(&self, state: &[f64], v: &mut [f64]) {
-        self.expand(&state[self.r..2 * self.r], v);
+        let qd = &state[self.r..2 * self.r];
+        let mut unused = vec![0.0; self.n];
+        self.products
+            .expand(&self.phi, self.n, [qd, qd], [v, &mut unused[..]]);
     }
 
     /// One Newmark step of every kept mode under the deck loads `f` at the step's end, then
@@ -142,8 +132,8 @@ impl ModalDeck {
         work: &mut Vec<f64>,
     ) {
         let r = self.r;
-        let mut p = vec![0.0; r];
-        self.project(f, &mut p);
+        let p = &mut self.p;
+        self.products.project(&self.phi, self.n, f, p);
         let (q, rest) = state.split_at_mut(r);
         let (qd, qdd) = rest.split_at_mut(r);
         for j in 0..r {
@@ -155,55 +145,178 @@ impl ModalDeck {
             qd[j] += nm.a6 * qdd[j] + nm.a7 * a_new;
             qdd[j] = a_new;
             q[j] = q_new;
+            // The weight of φ_j in x: q minus the static response the correction adds back.
+            p[j] = q_new - p[j] / self.omega2[j];
         }
+        // x and a in one pass over Φ (it is read once a step, not twice).
+        self.products
+            .expand(&self.phi, self.n, [&self.p[..], &qdd[..]], [&mut *x, &mut *a]);
         work.clear();
         work.extend_from_slice(&f[..self.n]);
         self.stiffness.solve_in_place(work);
-        for j in 0..r {
-            p[j] = q[j] - p[j] / self.omega2[j];
-        }
-        // x and a in one pass over Φ (it is read once a step, not twice).
-        for (i, ((xi, ai), wi)) in x.iter_mut().zip(a.iter_mut()).zip(work.iter()).enumerate() {
-            let row = &self.phi[i * r..(i + 1) * r];
-            let (dx, da) = dot2(row, &p, qdd);
-            *xi = dx + wi;
-            *ai = da;
+        for (xi, wi) in x.iter_mut().zip(work.iter()) {
+            *xi += wi;
         }
     }
 }
 
-/// Two dot products of one row, a·b and a·c, in four lanes each.
-fn dot2(a: &[f64], b: &[f64], c: &[f64]) -> (f64, f64) {
-    let (mut u, mut w) = ([0.0; 4], [0.0; 4]);
-    let (ca, cb, cc) = (a.chunks_exact(4), b.chunks_exact(4), c.chunks_exact(4));
-    let (ra, rb, rc) = (ca.remainder(), cb.remainder(), cc.remainder());
-    for ((x, y), z) in ca.zip(cb).zip(cc) {
-        for k in 0..4 {
-            u[k] += x[k] * y[k];
-            w[k] += x[k] * z[k];
-        }
-    }
-    let (mut tu, mut tw) = (0.0, 0.0);
-    for ((x, y), z) in ra.iter().zip(rb).zip(rc) {
-        tu += x * y;
-        tw += x * z;
-    }
-    (
-        (u[0] + u[1]) + (u[2] + u[3]) + tu,
-        (w[0] + w[1]) + (w[2] + w[3]) + tw,
-    )
+/// The two products of a step with the column-major mode matrix Φ (n rows): p = Φᵀ f and
+/// y = Φ z for two z at once, the step's inner loops. Each result is a sum in a fixed order,
+/// whatever the register width: `expand` sums every row over the modes one after the other
+/// (the vector lanes are rows), `project` every mode over the rows in eight interleaved
+/// partial sums. Where the CPU has FMA (x86-64 since 2013) each multiply-add is fused, in
+/// 256-bit registers; elsewhere it is a multiply then an add. The two round differently in
+/// the last bits, as faer's eigensolver (which gives Φ) already does between CPUs.
+#[derive(Clone, Copy)]
+struct Products {
+    fused: bool,
 }
 
-/// A dot product in four lanes (the rows are short and this is the step's inner loop).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
-        }
+/// Rows of `expand` summed together in registers: 16 rows × 2 products are eight 256-bit
+/// accumulators, enough independent sums to hide the latency of an add.
+const ROWS: usize = 16;
+/// Partial sums of each of `project`'s dot products (two 256-bit registers).
+const LANES: usize = 8;
+/// Modes `project` takes at once, so that each stretch of f is loaded once for all four.
+const MODES: usize = 4;
+
+impl Products {
+    fn detect() -> Products {
+        #[cfg(target_arch = "x86_64")]
+        let fused = std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        let fused = false;
+        Products { fused }
     }
-    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+
+    /// p_j = φ_jᵀ f, over the stretch of f that is not zero (the DOFs under the axles).
+    fn project(self, phi: &[f64], n: usize, f: &[f64], p: &mut [f64]) {
+        let f = &f[..n];
+        let lo = f.iter().position(|&v| v != 0.0).unwrap_or(n);
+        let hi = f.iter().rposition(|&v| v != 0.0).map_or(lo, |i| i + 1);
+        #[cfg(target_arch = "x86_64")]
+        if self.fused {
+            // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `project_fma` needs.
+            unsafe { project_fma(phi, n, &f[lo..hi], lo, p) };
+            return;
+        }
+        project_body::<Separate>(phi, n, &f[lo..hi], lo, p);
+    }
+
+    /// y[0] = Φ z[0] and y[1] = Φ z[1] on every row.
+    fn expand(self, phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.fused {
+            // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `expand_fma` needs.
+            unsafe { expand_fma(phi, n, z, y) };
+            return;
+        }
+        expand_body::<Separate>(phi, n, z, y);
+    }
+}
+
+/// a b + c, fused (one rounding) or not (two).
+trait MulAdd {
+    fn mul_add(a: f64, b: f64, c: f64) -> f64;
+}
+
+struct Fused;
+struct Separate;
+
+impl MulAdd for Fused {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
+impl MulAdd for Separate {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a * b + c
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn project_fma(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
+    project_body::<Fused>(phi, n, f, lo, p);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn expand_fma(phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
+    expand_body::<Fused>(phi, n, z, y);
+}
+
+/// p_j = Σ_i φ_j(lo + i) f_i for every mode j, `MODES` modes at a time.
+#[inline(always)]
+fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
+    let len = f.len();
+    let full = len - len % LANES;
+    let column = |j: usize| &phi[j * n + lo..j * n + lo + len];
+    let finish = |acc: &[f64; LANES], col: &[f64]| {
+        let tail = (full..len).fold(0.0, |s, i| M::mul_add(col[i], f[i], s));
+        ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7])) + tail
+    };
+    let mut j = 0;
+    while j + MODES <= p.len() {
+        let cols: [&[f64]; MODES] = std::array::from_fn(|c| column(j + c));
+        let mut acc = [[0.0; LANES]; MODES];
+        for i in (0..full).step_by(LANES) {
+            let g = &f[i..i + LANES];
+            for (acc, col) in acc.iter_mut().zip(&cols) {
+                let c = &col[i..i + LANES];
+                for k in 0..LANES {
+                    acc[k] = M::mul_add(c[k], g[k], acc[k]);
+                }
+            }
+        }
+        for (c, acc) in acc.iter().enumerate() {
+            p[j + c] = finish(acc, cols[c]);
+        }
+        j += MODES;
+    }
+    for (j, pj) in p.iter_mut().enumerate().skip(j) {
+        let col = column(j);
+        let mut acc = [0.0; LANES];
+        for i in (0..full).step_by(LANES) {
+            for k in 0..LANES {
+                acc[k] = M::mul_add(col[i + k], f[i + k], acc[k]);
+            }
+        }
+        *pj = finish(&acc, col);
+    }
+}
+
+/// y0 = Φ z0 and y1 = Φ z1, `ROWS` rows at a time, each row summed over the modes in order.
+#[inline(always)]
+fn expand_body<M: MulAdd>(phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
+    let [z0, z1] = z;
+    let [y0, y1] = y;
+    let mut i0 = 0;
+    while i0 + ROWS <= n {
+        let (mut s0, mut s1) = ([0.0; ROWS], [0.0; ROWS]);
+        for (j, (&c0, &c1)) in z0.iter().zip(z1).enumerate() {
+            let col = &phi[j * n + i0..j * n + i0 + ROWS];
+            for k in 0..ROWS {
+                s0[k] = M::mul_add(col[k], c0, s0[k]);
+                s1[k] = M::mul_add(col[k], c1, s1[k]);
+            }
+        }
+        y0[i0..i0 + ROWS].copy_from_slice(&s0);
+        y1[i0..i0 + ROWS].copy_from_slice(&s1);
+        i0 += ROWS;
+    }
+    // The last rows one at a time, each summed in the same order as above.
+    for i in i0..n {
+        let (mut s0, mut s1) = (0.0, 0.0);
+        for (j, (&c0, &c1)) in z0.iter().zip(z1).enumerate() {
+            s0 = M::mul_add(phi[j * n + i], c0, s0);
+            s1 = M::mul_add(phi[j * n + i], c1, s1);
+        }
+        y0[i] = s0;
+        y1[i] = s1;
+    }
 }

@@ -447,16 +447,6 @@ impl Model {
         self.n_t + self.train.n_dofs()
     }
 
-    /// The deck carries nothing but moving loads: the direct track, no vehicle DOFs, no mass,
-    /// spring or damper at any axle, no Hertz wheel. Then the deck's DOFs are the whole system
-    /// and it may be integrated in its own modes (`ModalDeck`).
-    fn moving_loads_on_the_deck(&self) -> bool {
-        self.track.is_none()
-            && self.train.n_dofs() == 0
-            && self.hertz.is_none()
-            && (self.train.axles.iter())
-                .all(|a| a.m == 0.0 && a.k == 0.0 && a.c == 0.0 && a.b.is_empty())
-    }
 
     /// The carrier of the wheels: the rail (ballasted) or the deck (direct).
     fn carrier_shape(&self, x: f64) -> Option<ShapeVec> {
@@ -672,6 +662,17 @@ impl Model {
 
 impl System {
     pub fn new(params: Parameters) -> Result<System, BuildError> {
+        System::build(params, true)
+    }
+
+    /// The system of `params` in the nodal formulation always, even where `new` would
+    /// integrate the deck in its own modes: the reference the modal form is tested against.
+    #[cfg(test)]
+    fn new_nodal(params: Parameters) -> Result<System, BuildError> {
+        System::build(params, false)
+    }
+
+    fn build(params: Parameters, modal_deck_allowed: bool) -> Result<System, BuildError> {
         params.validate()?;
         let p = &params;
         let spec = if p.train.is_empty() {
@@ -711,6 +712,12 @@ impl System {
         let mut deck_modes = None;
         m.add_scaled(&m_deck, 1.0);
         k.add_scaled(&k_deck, 1.0);
+        let train = Train::from_spec(&spec);
+        // The deck in its own modes (`ModalDeck`) needs no nodal damping matrix: its dense C
+        // would cost more to build than the whole crossing.
+        let in_modes = modal_deck_allowed
+            && p.damping_model == DampingModel::Modal
+            && moving_loads_only(track.as_ref(), &train, p.contact_model);
         match p.damping_model {
             DampingModel::Rayleigh => {
                 let (w1, w2) = (omega[0], *omega.get(1).unwrap_or(&omega[0]));
@@ -721,14 +728,15 @@ impl System {
             }
             DampingModel::Modal => {
                 let modes = deck.all_modes().map_err(numerical)?;
-                add_modal_damping(&deck, &modes, p.xi_b, p.damping_f_max, &mut c);
+                if !in_modes {
+                    add_modal_damping(&deck, &modes, p.xi_b, p.damping_f_max, &mut c);
+                }
                 deck_modes = Some(modes);
             }
         }
         if let Some(track) = &track {
             track.assemble(p, &mut m, &mut c, &mut k);
         }
-        let train = Train::from_spec(&spec);
         let x_span = (x_limit.0 - 1.0, x_limit.1 + 1.0);
         let irregularity = Irregularity::new(
             p.roughness,
@@ -818,7 +826,7 @@ impl System {
             modal: Vec::new(),
         };
         let mut modal_deck = None;
-        if let Some(modes) = deck_modes.filter(|_| model.moving_loads_on_the_deck()) {
+        if let Some(modes) = deck_modes.filter(|_| in_modes) {
             let md =
                 ModalDeck::new(&modes, p.xi_b, p.damping_f_max, &model.k_t).map_err(numerical)?;
             let mut f = vec![0.0; n];
@@ -1095,7 +1103,8 @@ impl System {
     /// damping). Returns the mode's frequency [Hz].
     pub fn start_in_deck_mode(&mut self, mode: usize, amplitude: f64) -> Result<f64, String> {
         let deck = &self.model.deck;
-        let (omega, phi, _, _) = deck.all_modes()?;
+        let modes = deck.all_modes()?;
+        let (omega, phi, _, _) = &*modes;
         let w = *omega.get(mode).ok_or("no such deck mode")?;
         let f = deck.first_dof;
         let peak = (deck.y_dofs.iter())
@@ -1254,6 +1263,16 @@ fn step(
     Ok(())
 }
 
+/// The deck carries nothing but moving loads: the direct track, no vehicle DOFs, no mass,
+/// spring or damper at any axle, no Hertz wheel. Then the deck's DOFs are the whole system
+/// and it may be integrated in its own modes (`ModalDeck`).
+fn moving_loads_only(track: Option<&Track>, train: &Train, contact: ContactModel) -> bool {
+    track.is_none()
+        && train.n_dofs() == 0
+        && contact != ContactModel::Hertz
+        && (train.axles.iter()).all(|a| a.m == 0.0 && a.k == 0.0 && a.c == 0.0 && a.b.is_empty())
+}
+
 /// Moves the train over a step of length `h` ending at `t` and returns its axles' contacts
 /// there. Constant acceleration over the step; the train stops, never reverses.
 fn move_train(model: &Model, s: &mut State, h: f64, t: f64) -> Result<Vec<Contact>, StepError> {
@@ -1390,6 +1409,11 @@ fn hertz_force(model: &Model, s: &State, i: usize, c: &Contact) -> Option<f64> {
 }
 
 fn contact_force(model: &Model, s: &State, axle: &super::vehicle::Axle, c: &Contact) -> f64 {
+    if axle.m == 0.0 && axle.b.is_empty() {
+        // An axle load: no suspension, no inertia (what the sum below gives for it, bit for
+        // bit, without the wheel's kinematics).
+        return axle.load + c.lateral;
+    }
     let n_t = model.n_t;
     let (v, a) = (c.speed, c.accel);
     let y_w = c.n.dot(&s.x) + c.r;
@@ -1497,16 +1521,13 @@ fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)])
     let mut next = 0;
     for (index, ee) in le.elements.iter().enumerate() {
         let el = &mesh.elements[ee.element];
-        let (u, v, a) = (
-            read(&el.dofs, &s.x),
-            read(&el.dofs, &s.v),
-            read(&el.dofs, &s.a),
-        );
+        let (u, a) = (read(&el.dofs, &s.x), read(&el.dofs, &s.a));
         let mut f = [0.0; 4];
         for (r, fr) in f.iter_mut().enumerate() {
             *fr = (0..4).map(|c| ee.k[r][c] * u[c] + ee.m[r][c] * a[c]).sum();
         }
         if let Some(track) = &model.track {
+            let v = read(&el.dofs, &s.v);
             for &(i, n) in &ee.sleepers {
                 let sl = &track.sleepers[i];
                 let nu: f64 = (0..4).map(|c| n[c] * u[c]).sum();
@@ -1626,9 +1647,8 @@ mod tests {
         };
         let mut fast = System::new(p.clone()).expect("model");
         assert!(fast.modal_deck.is_some(), "moving loads on a direct track");
-        let mut nodal = System::new(p.clone()).expect("model");
-        nodal.modal_deck = None;
-        nodal.state.modal.clear();
+        let mut nodal = System::new_nodal(p.clone()).expect("model");
+        assert!(nodal.modal_deck.is_none());
         let stop = crossing_time(&p);
         fast.advance_to(stop).expect("fast");
         nodal.advance_to(stop).expect("nodal");
