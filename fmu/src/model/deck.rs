@@ -262,8 +262,18 @@ pub type DeckModes = (Vec<f64>, Mat<f64>, Mat<f64>, Mat<f64>);
 /// would give (the key is everything the solution depends on), so no result changes. Bounded
 /// in size; the least recently used deck goes first.
 struct Solved<T> {
-    /// (key, solution, its size in f64 values), most recently used last.
-    entries: Vec<((Vec<u64>, u64), Arc<T>, usize)>,
+    /// Most recently used last.
+    entries: Vec<SolvedEntry<T>>,
+}
+
+/// A deck's `key` and what was asked of it (the number of frequencies; 0 for every mode).
+type SolvedKey = (Vec<u64>, u64);
+
+struct SolvedEntry<T> {
+    key: SolvedKey,
+    value: Arc<T>,
+    /// Its size in f64 values.
+    size: usize,
 }
 
 /// What `Solved` keeps in all, in f64 values (64 MiB): the dense modes of eight decks of
@@ -277,23 +287,23 @@ impl<T> Solved<T> {
         }
     }
 
-    fn get(&mut self, key: &(Vec<u64>, u64)) -> Option<Arc<T>> {
-        let i = self.entries.iter().position(|(k, _, _)| k == key)?;
+    fn get(&mut self, key: &SolvedKey) -> Option<Arc<T>> {
+        let i = self.entries.iter().position(|e| e.key == *key)?;
         let entry = self.entries.remove(i);
-        let hit = entry.1.clone();
+        let hit = entry.value.clone();
         self.entries.push(entry);
         Some(hit)
     }
 
-    fn put(&mut self, key: (Vec<u64>, u64), value: Arc<T>, size: usize) {
+    fn put(&mut self, key: SolvedKey, value: Arc<T>, size: usize) {
         if size > SOLVED_CAPACITY {
             return;
         }
-        self.entries.retain(|(k, _, _)| *k != key);
-        while self.entries.iter().map(|e| e.2).sum::<usize>() + size > SOLVED_CAPACITY {
+        self.entries.retain(|e| e.key != key);
+        while self.entries.iter().map(|e| e.size).sum::<usize>() + size > SOLVED_CAPACITY {
             self.entries.remove(0);
         }
-        self.entries.push((key, value, size));
+        self.entries.push(SolvedEntry { key, value, size });
     }
 }
 
@@ -303,7 +313,9 @@ static FREQUENCIES: Mutex<Solved<Vec<f64>>> = Mutex::new(Solved::new());
 /// A cache's lock. A thread that panicked while holding it left it whole (every change to
 /// `Solved` is a single push, remove or retain), so a poisoned lock is still good to use.
 fn lock<T>(cache: &Mutex<Solved<T>>) -> std::sync::MutexGuard<'_, Solved<T>> {
-    cache.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    cache
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 impl Deck {
@@ -496,5 +508,66 @@ mod tests {
         assert!(deck.mesh.shape_at(20.1).is_none());
         let chain = Deck::new(&[10.0, 10.0], 2.5, false, 1.0, 1.0, 0);
         assert_eq!(chain.n_dofs, 16); // the pier has two rotations
+    }
+
+    /// The per-process memo of the eigensolutions (`Solved`) hands back what solving again
+    /// gives, bit for bit, and never another deck's: decks that differ in any input (the
+    /// mass, EI, one span, the first DOF's number aside) get their own solution.
+    #[test]
+    fn solved_decks_are_remembered_by_everything_they_depend_on() {
+        let build = |spans: &[f64], ei: f64, m: f64, first: usize| {
+            Deck::new(spans, 2.0, true, ei, m, first)
+        };
+        let deck = build(&[20.0, 24.0], 3.0e10, 1.2e4, 0);
+        let first = deck.solve_all_modes().unwrap();
+        for _ in 0..2 {
+            let memo = deck.all_modes().unwrap();
+            assert_eq!(memo.0, first.0);
+            assert_eq!(memo.1, first.1);
+        }
+        let w = deck.solve_frequencies(4).unwrap();
+        assert_eq!(deck.circular_frequencies(4).unwrap(), w);
+        assert_eq!(deck.circular_frequencies(4).unwrap(), w);
+        // The same deck numbered from another DOF has the same (local) solution.
+        assert_eq!(
+            build(&[20.0, 24.0], 3.0e10, 1.2e4, 9)
+                .all_modes()
+                .unwrap()
+                .0,
+            first.0
+        );
+        for other in [
+            build(&[20.0, 24.0], 3.0e10, 1.3e4, 0),
+            build(&[20.0, 24.0], 2.9e10, 1.2e4, 0),
+            build(&[20.0, 25.0], 3.0e10, 1.2e4, 0),
+        ] {
+            let solved = other.solve_all_modes().unwrap();
+            assert_ne!(solved.0, first.0);
+            assert_eq!(other.all_modes().unwrap().0, solved.0);
+            assert_eq!(
+                other.circular_frequencies(4).unwrap(),
+                other.solve_frequencies(4).unwrap()
+            );
+        }
+    }
+
+    /// The memo keeps within its capacity, dropping the least recently used first.
+    #[test]
+    fn solved_drops_the_least_recently_used() {
+        let mut memo = Solved::<u32>::new();
+        let key = |k: u64| (vec![k], 0);
+        let third = SOLVED_CAPACITY / 3;
+        for k in 0..3 {
+            memo.put(key(k), Arc::new(k as u32), third);
+        }
+        assert!(memo.get(&key(0)).is_some()); // 0 is now the most recent
+        memo.put(key(3), Arc::new(3), third);
+        assert!(memo.get(&key(1)).is_none(), "the least recently used goes");
+        for k in [0, 2, 3] {
+            assert_eq!(memo.get(&key(k)).as_deref(), Some(&(k as u32)));
+        }
+        memo.put(key(4), Arc::new(4), SOLVED_CAPACITY + 1);
+        assert!(memo.get(&key(4)).is_none(), "too big to keep");
+        assert_eq!(memo.get(&key(3)).as_deref(), Some(&3));
     }
 }

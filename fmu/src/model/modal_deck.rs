@@ -149,8 +149,12 @@ impl ModalDeck {
             p[j] = q_new - p[j] / self.omega2[j];
         }
         // x and a in one pass over Φ (it is read once a step, not twice).
-        self.products
-            .expand(&self.phi, self.n, [&self.p[..], &qdd[..]], [&mut *x, &mut *a]);
+        self.products.expand(
+            &self.phi,
+            self.n,
+            [&self.p[..], &qdd[..]],
+            [&mut *x, &mut *a],
+        );
         work.clear();
         work.extend_from_slice(&f[..self.n]);
         self.stiffness.solve_in_place(work);

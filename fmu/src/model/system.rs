@@ -440,6 +440,7 @@ struct Scratch {
     yc: Vec<f64>,
     uw: Vec<[f64; 2]>,
     rhs: Vec<f64>,
+    contacts: Vec<Contact>,
 }
 
 impl Model {
@@ -447,10 +448,12 @@ impl Model {
         self.n_t + self.train.n_dofs()
     }
 
-
     /// The carrier of the wheels: the rail (ballasted) or the deck (direct).
     fn carrier_shape(&self, x: f64) -> Option<ShapeVec> {
-        self.carrier_kinematics(x).map(|k| k[0])
+        match &self.track {
+            Some(track) => track.rail.shape_at(x),
+            None => self.deck.mesh.shape_at(x),
+        }
     }
 
     fn carrier_kinematics(&self, x: f64) -> Option<[ShapeVec; 3]> {
@@ -460,7 +463,18 @@ impl Model {
         }
     }
 
-    fn contact(&self, x: f64, speed: f64, accel: f64, t: f64) -> Result<Contact, StepError> {
+    /// The contact of an axle at `x`. For a `wheel` (an axle with mass or suspension) all of
+    /// it; for an axle load only where it stands and its lateral force, the rest zero: the
+    /// shape functions' derivatives and the irregularity enter a load's force and outputs
+    /// only through its zero mass and suspension.
+    fn contact(
+        &self,
+        x: f64,
+        speed: f64,
+        accel: f64,
+        t: f64,
+        wheel: bool,
+    ) -> Result<Contact, StepError> {
         if x < self.x_limit.0 || x > self.x_limit.1 {
             return Err(StepError::OffTrack {
                 t,
@@ -469,7 +483,13 @@ impl Model {
                 end: self.x_limit.1,
             });
         }
-        let [n, mut dn, mut ddn] = match self.carrier_kinematics(x) {
+        let kinematics = if wheel {
+            self.carrier_kinematics(x)
+        } else {
+            self.carrier_shape(x)
+                .map(|n| [n, ShapeVec::default(), ShapeVec::default()])
+        };
+        let [n, mut dn, mut ddn] = match kinematics {
             Some(k) => k,
             None if self.track.is_none() => [ShapeVec::default(); 3], // rigid ground off the bridge
             None => {
@@ -486,7 +506,11 @@ impl Model {
             dn = dn.combine(0.0, &dn, 0.0);
             ddn = ddn.combine(0.0, &ddn, 0.0);
         }
-        let Profile { h, dh_dx, d2h_dx2 } = self.irregularity.vertical(x);
+        let Profile { h, dh_dx, d2h_dx2 } = if wheel {
+            self.irregularity.vertical(x)
+        } else {
+            Profile::default()
+        };
         let lateral = if p.lateral_terms {
             let al = self.irregularity.alignment(x);
             let ga = self.irregularity.gauge(x);
@@ -515,11 +539,26 @@ impl Model {
         accel: f64,
         t: f64,
     ) -> Result<Vec<Contact>, StepError> {
-        self.train
-            .axles
-            .iter()
-            .map(|axle| self.contact(front_x - axle.behind, speed, accel, t))
-            .collect()
+        let mut contacts = Vec::with_capacity(self.train.axles.len());
+        self.contacts_into(front_x, speed, accel, t, true, &mut contacts)?;
+        Ok(contacts)
+    }
+
+    /// The axles' contacts into `out` (`contact`); `wheels` false: every axle a load.
+    fn contacts_into(
+        &self,
+        front_x: f64,
+        speed: f64,
+        accel: f64,
+        t: f64,
+        wheels: bool,
+        out: &mut Vec<Contact>,
+    ) -> Result<(), StepError> {
+        out.clear();
+        for axle in &self.train.axles {
+            out.push(self.contact(front_x - axle.behind, speed, accel, t, wheels)?);
+        }
+        Ok(())
     }
 
     /// External forces F (eqs 60–66, derived from the energies): weights, and the irregularity
@@ -841,6 +880,7 @@ impl System {
                 yc: vec![0.0; n],
                 uw: Vec::with_capacity(n),
                 rhs: vec![0.0; n],
+                contacts: Vec::new(),
             },
             model,
             state,
@@ -1052,8 +1092,14 @@ impl System {
         // The first vehicle's axles; positions are valid for any state the model produced.
         let axles = model.train.axles.iter().filter(|a| a.vehicle == 0).take(4);
         for (h, axle) in axles.enumerate() {
-            let Ok(c) = model.contact(s.front_x - axle.behind, s.speed, s.acceleration, s.time)
-            else {
+            let contact = model.contact(
+                s.front_x - axle.behind,
+                s.speed,
+                s.acceleration,
+                s.time,
+                true,
+            );
+            let Ok(c) = contact else {
                 continue;
             };
             if h == 0 {
@@ -1196,8 +1242,11 @@ fn step(
 ) -> Result<(), StepError> {
     let nm = solver.newmark;
     let h = nm.h;
-    let contacts = move_train(model, s, h, t)?;
-    let Scratch { ym, yc, uw, rhs } = scratch;
+    let accel = move_train(s, h);
+    let contacts = model.contacts(s.front_x, s.speed, accel, t)?;
+    let Scratch {
+        ym, yc, uw, rhs, ..
+    } = scratch;
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
     model.forces(&contacts, true, rhs);
     model.mass_damping_mul_add(&contacts, ym, yc, uw, rhs);
@@ -1273,9 +1322,9 @@ fn moving_loads_only(track: Option<&Track>, train: &Train, contact: ContactModel
         && (train.axles.iter()).all(|a| a.m == 0.0 && a.k == 0.0 && a.c == 0.0 && a.b.is_empty())
 }
 
-/// Moves the train over a step of length `h` ending at `t` and returns its axles' contacts
-/// there. Constant acceleration over the step; the train stops, never reverses.
-fn move_train(model: &Model, s: &mut State, h: f64, t: f64) -> Result<Vec<Contact>, StepError> {
+/// Moves the train over a step of length `h` and returns its acceleration at the step's end.
+/// Constant acceleration over the step; the train stops, never reverses.
+fn move_train(s: &mut State, h: f64) -> f64 {
     let accel = s.acceleration;
     let v_end = s.speed + accel * h;
     if v_end >= 0.0 {
@@ -1285,8 +1334,7 @@ fn move_train(model: &Model, s: &mut State, h: f64, t: f64) -> Result<Vec<Contac
         s.front_x += s.speed * s.speed / (2.0 * -accel);
         s.speed = 0.0;
     }
-    let accel_now = if s.speed > 0.0 { accel } else { 0.0 };
-    model.contacts(s.front_x, s.speed, accel_now, t)
+    if s.speed > 0.0 { accel } else { 0.0 }
 }
 
 /// One step of the deck in its own modes (`ModalDeck`): the train moves as in `step`, the
@@ -1299,9 +1347,12 @@ fn modal_step(
     scratch: &mut Scratch,
     t: f64,
 ) -> Result<(), StepError> {
-    let contacts = move_train(model, s, nm.h, t)?;
-    let Scratch { ym, rhs, .. } = scratch;
-    model.forces(&contacts, true, rhs);
+    let accel = move_train(s, nm.h);
+    let Scratch {
+        ym, rhs, contacts, ..
+    } = scratch;
+    model.contacts_into(s.front_x, s.speed, accel, t, false, contacts)?;
+    model.forces(contacts, true, rhs);
     md.step(nm, rhs, &mut s.modal, &mut s.x, &mut s.a, ym);
     if s.x.iter().any(|v| !v.is_finite()) {
         return Err(StepError::Numerical {
@@ -1310,7 +1361,7 @@ fn modal_step(
         });
     }
     s.time = t;
-    update_envelopes(model, s, &contacts);
+    update_envelopes(model, s, contacts);
     Ok(())
 }
 
