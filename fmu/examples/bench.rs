@@ -6,7 +6,7 @@
 //! 26 m apart, each per step against the single seed car measured in the same run, the three
 //! run in turns; and the deck damping: `damping_model` modal against rayleigh per step, on the
 //! Wouri crossing and on an assessment-style crossing (direct track, HSLM-A1, the assessment's
-//! step), in turns.
+//! step), in turns; and a whole assessment crossing, built and run, per step and per CPU-second.
 
 use railbridge_fmu::model::{
     ContactModel, DampingModel, Parameters, Roughness, System, TrackModel, crossing_time,
@@ -183,7 +183,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     for (name, base) in [
         ("Wouri crossing (ballasted, seed car)", wouri(6)),
-        ("assessment (direct, HSLM-A1, 200 km/h)", assessment),
+        ("assessment (direct, HSLM-A1, 200 km/h)", assessment.clone()),
     ] {
         let modal = Parameters {
             damping_model: DampingModel::Modal,
@@ -197,8 +197,54 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             walls[1] / walls[0]
         );
     }
+    // Issue 18: a whole assessment crossing of the Wouri deck (direct track, HSLM-A1,
+    // 200 km/h, damping_model modal, the assessment's step and approaches), built afresh
+    // each time as the assessment does, after a first one that solves the deck's modes
+    // (each later build finds them in the process's memo). Goal: <= 6 µs a Newmark step.
+    let crossing = Parameters {
+        damping_model: DampingModel::Modal,
+        ..assessment
+    };
+    let stop = crossing_time(&crossing);
+    let steps = (stop / crossing.dt).round();
+    let mut first = System::new(crossing.clone())?;
+    first.advance_to(stop)?;
+    let (runs, cpu0, t0) = (10, thread_cpu_seconds(), Instant::now());
+    for _ in 0..runs {
+        let mut sys = System::new(crossing.clone())?;
+        sys.advance_to(stop)?;
+        std::hint::black_box(sys.outputs());
+    }
+    let (wall, cpu) = (t0.elapsed().as_secs_f64(), thread_cpu_seconds() - cpu0);
+    println!(
+        "assessment crossing, Wouri deck (direct, HSLM-A1, 200 km/h, modal, dt = 1/300 s), {runs} runs built and run:"
+    );
+    println!(
+        "  {steps} steps each: {:.1} µs per step (wall), {:.1} µs of CPU; {:.2} crossings per CPU-second",
+        wall / (runs as f64 * steps) * 1e6,
+        cpu / (runs as f64 * steps) * 1e6,
+        runs as f64 / cpu
+    );
     println!("peak resident memory: {:.1} MB", peak_rss_mb());
     Ok(())
+}
+
+/// CPU time of this thread [s], from /proc (clock ticks of 10 ms; NaN where unknown).
+fn thread_cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/thread-self/stat") else {
+        return f64::NAN;
+    };
+    // After the command name "(...)": utime and stime are fields 14 and 15.
+    let fields: Vec<&str> = stat
+        .rfind(')')
+        .map_or("", |i| &stat[i + 1..])
+        .split_whitespace()
+        .collect();
+    let ticks = |i: usize| fields.get(i).and_then(|v| v.parse::<f64>().ok());
+    match (ticks(11), ticks(12)) {
+        (Some(u), Some(s)) => (u + s) / 100.0,
+        _ => f64::NAN,
+    }
 }
 
 /// Per-step wall time [µs] of each case, stepped in `turns` turns of `steps` steps each so

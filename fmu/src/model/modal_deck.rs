@@ -114,9 +114,7 @@ impl ModalDeck {
     /// v = Φ q̇ of the modal state `state` (a step leaves v alone: nothing in it reads v).
     pub fn velocities(&self, state: &[f64], v: &mut [f64]) {
         let qd = &state[self.r..2 * self.r];
-        let mut unused = vec![0.0; self.n];
-        self.products
-            .expand(&self.phi, self.n, [qd, qd], [v, &mut unused[..]]);
+        self.products.expand(&self.phi, self.n, [qd], [v]);
     }
 
     /// One Newmark step of every kept mode under the deck loads `f` at the step's end, then
@@ -160,6 +158,83 @@ impl ModalDeck {
         self.stiffness.solve_in_place(work);
         for (xi, wi) in x.iter_mut().zip(work.iter()) {
             *xi += wi;
+        }
+    }
+}
+
+/// The part of the modal damping that is not βK, Σ_{ω_i ≤ ω_max} d_i (Mφ_i)(Mφ_i)ᵀ on the
+/// deck's DOFs (`damping_model` modal in the nodal formulation), kept as its factors for the
+/// products of a step: 2 n_d r multiply-adds, contiguous, instead of the n_d² of its dense form
+/// (which the step's factor still holds).
+pub struct ModalDamping {
+    /// The deck's first DOF and DOF count.
+    first: usize,
+    n: usize,
+    /// U = M Φ of the modes up to ω_max, column-major (n rows), and their d_i.
+    u: Vec<f64>,
+    d: Vec<f64>,
+    products: Products,
+}
+
+impl ModalDamping {
+    /// From the deck's dense modes (`Deck::all_modes`), ξ_b and f_max [Hz]; β = 2ξ_b/ω_max is
+    /// the stiffness-proportional part the caller adds to C.
+    pub fn new(modes: &DeckModes, first: usize, xi: f64, f_max: f64) -> ModalDamping {
+        let (omega, phi, m, _) = modes;
+        let n = phi.nrows();
+        let w_max = 2.0 * std::f64::consts::PI * f_max;
+        let beta = 2.0 * xi / w_max;
+        let r = omega.iter().take_while(|&&w| w <= w_max).count();
+        let m_phi = m * phi.get(.., ..r);
+        let mut u = vec![0.0; n * r];
+        for j in 0..r {
+            for i in 0..n {
+                u[j * n + i] = m_phi[(i, j)];
+            }
+        }
+        let d = omega[..r]
+            .iter()
+            .map(|&w| 2.0 * xi * w - beta * w * w)
+            .collect();
+        ModalDamping {
+            first,
+            n,
+            u,
+            d,
+            products: Products::detect(),
+        }
+    }
+
+    /// Its dense form, symmetric to the last bit, into `c` (for the step's factor).
+    pub fn add_dense(&self, c: &mut Assembly) {
+        let (n, r) = (self.n, self.d.len());
+        let u = faer::Mat::from_fn(n, r, |i, k| self.u[k * n + i]);
+        let ud = faer::Mat::from_fn(n, r, |i, k| self.u[k * n + i] * self.d[k]);
+        let dense = &ud * u.transpose();
+        for i in 0..n {
+            for j in 0..n {
+                c.add(
+                    self.first + i,
+                    self.first + j,
+                    0.5 * (dense[(i, j)] + dense[(j, i)]),
+                );
+            }
+        }
+    }
+
+    /// y += U D Uᵀ w on the deck's DOFs (`w`, `y`: the whole track/deck vectors).
+    pub fn mul_add(&self, w: &[f64], y: &mut [f64]) {
+        let (n, r) = (self.n, self.d.len());
+        let mut p = vec![0.0; r];
+        let w = &w[self.first..self.first + n];
+        self.products.project(&self.u, n, w, &mut p);
+        for (p, d) in p.iter_mut().zip(&self.d) {
+            *p *= d;
+        }
+        let mut out = vec![0.0; n];
+        self.products.expand(&self.u, n, [&p], [&mut out]);
+        for (y, o) in y[self.first..self.first + n].iter_mut().zip(&out) {
+            *y += o;
         }
     }
 }
@@ -208,15 +283,15 @@ impl Products {
         project_body::<Separate>(phi, n, &f[lo..hi], lo, p);
     }
 
-    /// y[0] = Φ z[0] and y[1] = Φ z[1] on every row.
-    fn expand(self, phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
+    /// y[k] = Φ z[k] on every row, for each k.
+    fn expand<const K: usize>(self, phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
         #[cfg(target_arch = "x86_64")]
         if self.fused {
             // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `expand_fma` needs.
             unsafe { expand_fma(phi, n, z, y) };
             return;
         }
-        expand_body::<Separate>(phi, n, z, y);
+        expand_body::<Separate, K>(phi, n, z, y);
     }
 }
 
@@ -250,8 +325,8 @@ fn project_fma(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn expand_fma(phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
-    expand_body::<Fused>(phi, n, z, y);
+fn expand_fma<const K: usize>(phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
+    expand_body::<Fused, K>(phi, n, z, y);
 }
 
 /// p_j = Σ_i φ_j(lo + i) f_i for every mode j, `MODES` modes at a time.
@@ -294,33 +369,43 @@ fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut 
     }
 }
 
-/// y0 = Φ z0 and y1 = Φ z1, `ROWS` rows at a time, each row summed over the modes in order.
+/// y[k] = Φ z[k] for each k, `ROWS` rows at a time, each row summed over the modes in order.
 #[inline(always)]
-fn expand_body<M: MulAdd>(phi: &[f64], n: usize, z: [&[f64]; 2], y: [&mut [f64]; 2]) {
-    let [z0, z1] = z;
-    let [y0, y1] = y;
+fn expand_body<M: MulAdd, const K: usize>(
+    phi: &[f64],
+    n: usize,
+    z: [&[f64]; K],
+    y: [&mut [f64]; K],
+) {
+    let r = z.first().map_or(0, |z| z.len());
     let mut i0 = 0;
+    let mut y = y;
     while i0 + ROWS <= n {
-        let (mut s0, mut s1) = ([0.0; ROWS], [0.0; ROWS]);
-        for (j, (&c0, &c1)) in z0.iter().zip(z1).enumerate() {
+        let mut s = [[0.0; ROWS]; K];
+        for j in 0..r {
             let col = &phi[j * n + i0..j * n + i0 + ROWS];
-            for k in 0..ROWS {
-                s0[k] = M::mul_add(col[k], c0, s0[k]);
-                s1[k] = M::mul_add(col[k], c1, s1[k]);
+            for (s, z) in s.iter_mut().zip(&z) {
+                let c = z[j];
+                for k in 0..ROWS {
+                    s[k] = M::mul_add(col[k], c, s[k]);
+                }
             }
         }
-        y0[i0..i0 + ROWS].copy_from_slice(&s0);
-        y1[i0..i0 + ROWS].copy_from_slice(&s1);
+        for (y, s) in y.iter_mut().zip(&s) {
+            y[i0..i0 + ROWS].copy_from_slice(s);
+        }
         i0 += ROWS;
     }
     // The last rows one at a time, each summed in the same order as above.
     for i in i0..n {
-        let (mut s0, mut s1) = (0.0, 0.0);
-        for (j, (&c0, &c1)) in z0.iter().zip(z1).enumerate() {
-            s0 = M::mul_add(phi[j * n + i], c0, s0);
-            s1 = M::mul_add(phi[j * n + i], c1, s1);
+        let mut s = [0.0; K];
+        for j in 0..r {
+            for (s, z) in s.iter_mut().zip(&z) {
+                *s = M::mul_add(phi[j * n + i], z[j], *s);
+            }
         }
-        y0[i] = s0;
-        y1[i] = s1;
+        for (y, s) in y.iter_mut().zip(s) {
+            y[i] = s;
+        }
     }
 }

@@ -261,7 +261,15 @@ struct UnitFactor {
     row_idx: Vec<u32>,
     val: Vec<f64>,
     inv_diag: Vec<f64>,
+    /// Per column, the first of its rows where they are a run of at least `DENSE_RUN`
+    /// consecutive ones (a dense block, as the modal damping's on the deck makes), else
+    /// `u32::MAX`: those columns go through contiguous, vectorised loops.
+    run: Vec<u32>,
 }
+
+/// Rows a column needs in one consecutive run to take the dense loops. A banded factor's
+/// columns (~6 values) stay far below it, so their passes keep their arithmetic.
+const DENSE_RUN: usize = 32;
 
 impl UnitFactor {
     fn n(&self) -> usize {
@@ -287,6 +295,14 @@ impl UnitFactor {
     unsafe fn scatter(&self, j: usize, t_j: f64, t: &mut [f64]) {
         debug_assert!(t.len() >= self.n());
         let (rows, vals) = self.column(j);
+        if let Some(&first) = self.run.get(j).filter(|&&f| f != u32::MAX) {
+            // The same operation on each row as below, on a contiguous stretch.
+            let first = first as usize;
+            for (t, &l) in t[first..first + vals.len()].iter_mut().zip(vals) {
+                *t -= l * t_j;
+            }
+            return;
+        }
         for (&r, &l) in rows.iter().zip(vals) {
             // SAFETY: `from_faer` checked every row index < n, and t.len() >= n.
             unsafe { *t.get_unchecked_mut(r as usize) -= l * t_j };
@@ -304,12 +320,28 @@ impl UnitFactor {
         debug_assert!(x.len() >= self.n());
         let (rows, vals) = self.column(j);
         let mut acc = y_j * self.inv_diag[j];
+        if let Some(&first) = self.run.get(j).filter(|&&f| f != u32::MAX) {
+            return acc - dense_dot(vals, &x[first as usize..first as usize + vals.len()]);
+        }
         for (&r, &l) in rows.iter().zip(vals).rev() {
             // SAFETY: `from_faer` checked every row index < n, and x.len() >= n.
             acc -= l * unsafe { *x.get_unchecked(r as usize) };
         }
         acc
     }
+}
+
+/// Σ a_i b_i in eight interleaved partial sums (the dense columns' back pass).
+fn dense_dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 8];
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f64 = (ca.remainder().iter().zip(cb.remainder())).fold(0.0, |s, (x, y)| s + x * y);
+    for (x, y) in ca.zip(cb) {
+        for k in 0..8 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7])) + tail
 }
 
 /// Some unknowns of a factored system and every ancestor of theirs in the elimination tree:
@@ -390,12 +422,26 @@ impl CompactFactor {
             }
             col_ptr.push(row_idx.len() as u32);
         }
+        let run = (0..n)
+            .map(|j| {
+                let rows = &row_idx[col_ptr[j] as usize..col_ptr[j + 1] as usize];
+                match (rows.first(), rows.last()) {
+                    (Some(&a), Some(&b))
+                        if rows.len() >= DENSE_RUN && (b - a) as usize + 1 == rows.len() =>
+                    {
+                        a
+                    }
+                    _ => u32::MAX,
+                }
+            })
+            .collect();
         Ok(CompactFactor {
             u: UnitFactor {
                 col_ptr,
                 row_idx,
                 val,
                 inv_diag,
+                run,
             },
             perm,
             perm_inv,
@@ -747,6 +793,59 @@ mod tests {
             }
         }
         a
+    }
+
+    /// A banded matrix with a dense block, as the modal damping makes of the deck: the dense
+    /// columns take the contiguous loops, and the solves and inverse entries still equal
+    /// faer's.
+    #[test]
+    fn a_dense_block_takes_the_dense_loops_and_solves_alike() {
+        let (band, block) = (40, 60);
+        let n = band + block;
+        let mut a = Assembly::new(n);
+        for i in 0..n {
+            a.add(
+                i,
+                i,
+                4.0 + 0.01 * i as f64 + if i >= band { block as f64 } else { 0.0 },
+            );
+            if i + 1 < n {
+                a.add(i, i + 1, -1.0);
+                a.add(i + 1, i, -1.0);
+            }
+        }
+        for i in band..n {
+            for j in band..n {
+                if i != j {
+                    a.add(i, j, 0.5 / (1.0 + (i as f64 - j as f64).abs()));
+                }
+            }
+        }
+        let mut chol = Cholesky::new(&a.to_csr()).unwrap();
+        let dense = chol.factor.u.run.iter().filter(|&&r| r != u32::MAX).count();
+        assert!(dense >= block - DENSE_RUN - 1, "{dense} dense columns");
+        let b: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).cos()).collect();
+        let (mut x, mut x_faer) = (b.clone(), b.clone());
+        chol.solve_in_place(&mut x);
+        chol.solve_with_faer(&mut x_faer);
+        for i in 0..n {
+            assert!(
+                (x[i] - x_faer[i]).abs() < 1e-14,
+                "{i}: {} vs {}",
+                x[i],
+                x_faer[i]
+            );
+        }
+        let paths: Vec<Path> = (0..n).map(|d| chol.forward_path(d)).collect();
+        for e in [0, band - 1, band, n - 1] {
+            let mut column = vec![0.0; n];
+            column[e] = 1.0;
+            chol.solve_with_faer(&mut column);
+            for d in 0..n {
+                let entry = chol.inverse_entry(&paths[d], &paths[e]);
+                assert!((entry - column[d]).abs() < 1e-14, "({d}, {e})");
+            }
+        }
     }
 
     /// Entries of A⁻¹ from forward paths equal faer's full solves, both ways round.

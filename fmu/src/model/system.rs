@@ -10,7 +10,7 @@ use super::contact::{ContactSolver, Coupling, Gap};
 use super::deck::{Deck, ShapeVec};
 use super::hertz::{HertzLaw, with_wheels};
 use super::irregularity::{Dip, Irregularity, Profile};
-use super::modal_deck::ModalDeck;
+use super::modal_deck::{ModalDamping, ModalDeck};
 use super::newmark::Newmark;
 use super::parameters::{ParameterError, Parameters};
 use super::sparse::{Assembly, CsrPair};
@@ -301,8 +301,10 @@ struct Model {
     m_t: Assembly,
     c_t: Assembly,
     k_t: Assembly,
-    /// M and C of the track/deck on one pattern, for the right-hand sides.
+    /// M and C of the track/deck on one pattern, for the right-hand sides; C without the
+    /// modal damping's dense part, which `modal_damping` multiplies.
     mc_t: CsrPair,
+    modal_damping: Option<ModalDamping>,
     midspans: Vec<ShapeVec>,
     /// Each free deck y DOF with its span (spans beyond MAX_SPANS left out).
     span_dofs: Vec<(usize, usize)>,
@@ -670,6 +672,9 @@ impl Model {
         uw.clear();
         uw.extend(ut.iter().zip(wt).map(|(&u, &w)| [u, w]));
         self.mc_t.mul_add(uw, yt);
+        if let Some(md) = &self.modal_damping {
+            md.mul_add(wt, yt);
+        }
         for blk in &self.train.blocks {
             let (b, o, m, c) = (blk.size, blk.offset, &blk.m, &blk.c);
             for r in 0..b {
@@ -749,6 +754,7 @@ impl System {
         let mut k = Assembly::new(n_t);
         let mut c = Assembly::new(n_t);
         let mut deck_modes = None;
+        let mut modal_damping = None;
         m.add_scaled(&m_deck, 1.0);
         k.add_scaled(&k_deck, 1.0);
         let train = Train::from_spec(&spec);
@@ -768,7 +774,17 @@ impl System {
             DampingModel::Modal => {
                 let modes = deck.all_modes().map_err(numerical)?;
                 if !in_modes {
-                    add_modal_damping(&deck, &modes, p.xi_b, p.damping_f_max, &mut c);
+                    // C = βK + Σ_{ω_i ≤ ω_max} d_i (Mφ_i)(Mφ_i)ᵀ (docs/model.md): βK here, the
+                    // rest kept as its factors for the products and added densely to the
+                    // factor's matrix below.
+                    let w_max = 2.0 * std::f64::consts::PI * p.damping_f_max;
+                    c.add_scaled(&k_deck, 2.0 * p.xi_b / w_max);
+                    modal_damping = Some(ModalDamping::new(
+                        &modes,
+                        deck.first_dof,
+                        p.xi_b,
+                        p.damping_f_max,
+                    ));
                 }
                 deck_modes = Some(modes);
             }
@@ -811,7 +827,15 @@ impl System {
             n_t,
             mc_t: CsrPair::new(&m, &c),
             m_t: m,
-            c_t: c,
+            c_t: match &modal_damping {
+                Some(md) => {
+                    let mut full = c;
+                    md.add_dense(&mut full);
+                    full
+                }
+                None => c,
+            },
+            modal_damping,
             k_t: k,
             midspans,
             span_dofs,
@@ -1617,49 +1641,6 @@ fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)])
     }
 }
 
-/// The modal damping of the deck (`damping_model` modal) into `c`: C = β K + Σ_{ω_i ≤ ω_max}
-/// d_i (M φ_i)(M φ_i)ᵀ with β = 2ξ/ω_max and d_i = 2ξω_i − βω_i² ≥ 0, φ_i M-orthonormal. Then
-/// φ_iᵀ C φ_j = 0 for i ≠ j and φ_iᵀ C φ_i = 2ξω_i for every ω_i ≤ ω_max (exact), 2ξω_i ·
-/// ω_i/ω_max > 2ξω_i above. Dense on the deck's DOFs.
-fn add_modal_damping(
-    deck: &Deck,
-    modes: &super::deck::DeckModes,
-    xi: f64,
-    f_max: f64,
-    c: &mut Assembly,
-) {
-    let (omega, phi, m, k) = modes;
-    let n = deck.n_dofs;
-    let w_max = 2.0 * std::f64::consts::PI * f_max;
-    let beta = 2.0 * xi / w_max;
-    let mut dense = faer::Mat::<f64>::zeros(n, n);
-    for i in 0..n {
-        for j in 0..n {
-            dense[(i, j)] = beta * k[(i, j)];
-        }
-    }
-    let m_phi = m * phi;
-    for (mode, &w) in omega.iter().enumerate() {
-        if w > w_max {
-            break;
-        }
-        let d = 2.0 * xi * w - beta * w * w;
-        for i in 0..n {
-            let a = d * m_phi[(i, mode)];
-            for j in 0..n {
-                dense[(i, j)] += a * m_phi[(j, mode)];
-            }
-        }
-    }
-    let f = deck.first_dof;
-    for i in 0..n {
-        for j in 0..n {
-            // Symmetric to the last bit, so that the factor sees a symmetric matrix.
-            c.add(f + i, f + j, 0.5 * (dense[(i, j)] + dense[(j, i)]));
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1667,7 +1648,7 @@ mod tests {
     use crate::model::{TrackModel, VehicleModel};
 
     /// The deck in its own modes (kept to 2 f_max, the rest statically) against the nodal
-    /// formulation of the same modal damping (every mode, the dense C of `add_modal_damping`),
+    /// formulation of the same modal damping (every mode, the dense C of `ModalDamping`),
     /// on a crossing that excites modes above the second: HSLM-A1 at 168 km/h over three
     /// continuous 30 m spans (f1 = 3 Hz). The nodal run keeps every mode of the mesh, so it is
     /// the reference for what the static treatment of the modes above 2 f_max leaves out of
