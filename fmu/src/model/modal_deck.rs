@@ -409,3 +409,91 @@ fn expand_body<M: MulAdd, const K: usize>(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A mode matrix of `n` rows and `r` columns with entries of mixed signs and sizes.
+    fn matrix(n: usize, r: usize) -> Vec<f64> {
+        (0..n * r)
+            .map(|k| ((k as f64) * 0.731).sin() * (1.0 + (k % 7) as f64))
+            .collect()
+    }
+
+    /// Both kernels, on every row count around their blocks (so the last rows one at a time
+    /// too), against the products written out plainly: the unfused kernel's expansion is the
+    /// plain sum bit for bit (the same additions in the same order); its projection and the
+    /// fused kernel differ only by rounding.
+    #[test]
+    fn products_equal_the_plain_sums() {
+        let fused = Products::detect();
+        for (n, r) in [(1, 1), (15, 3), (16, 4), (17, 5), (40, 9), (295, 102)] {
+            let phi = matrix(n, r);
+            let z0: Vec<f64> = (0..r).map(|j| (j as f64 * 0.37).cos()).collect();
+            let z1: Vec<f64> = (0..r).map(|j| 1.0 / (1.0 + j as f64)).collect();
+            let f: Vec<f64> = (0..n)
+                .map(|i| if i % 3 == 0 { 0.0 } else { i as f64 })
+                .collect();
+            let plain_y = |z: &[f64]| -> Vec<f64> {
+                (0..n)
+                    .map(|i| (0..r).fold(0.0, |s, j| s + phi[j * n + i] * z[j]))
+                    .collect()
+            };
+            let plain_p: Vec<f64> = (0..r)
+                .map(|j| (0..n).map(|i| phi[j * n + i] * f[i]).sum())
+                .collect();
+            let scale = |v: &[f64]| v.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for products in [Products { fused: false }, fused] {
+                let (mut y0, mut y1) = (vec![0.0; n], vec![0.0; n]);
+                products.expand(&phi, n, [&z0, &z1], [&mut y0, &mut y1]);
+                let mut p = vec![0.0; r];
+                products.project(&phi, n, &f, &mut p);
+                for (got, want) in [
+                    (&y0, plain_y(&z0)),
+                    (&y1, plain_y(&z1)),
+                    (&p, plain_p.clone()),
+                ] {
+                    let tol = 1e-13 * scale(&want) * (n.max(r) as f64);
+                    for (g, w) in got.iter().zip(&want) {
+                        assert!((g - w).abs() <= tol, "n {n}, r {r}: {g} vs {w}");
+                    }
+                }
+                if !products.fused {
+                    assert_eq!(
+                        y0,
+                        plain_y(&z0),
+                        "n {n}, r {r}: the same sums in the same order"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The factored product of the modal damping equals its dense form's.
+    #[test]
+    fn modal_damping_product_equals_its_dense_form() {
+        let deck = super::super::deck::Deck::new(&[12.0, 15.0], 1.5, true, 2.0e9, 4.0e3, 3);
+        let modes = deck.all_modes().expect("modes");
+        let damping = ModalDamping::new(&modes, deck.first_dof, 0.02, 300.0);
+        assert!(
+            damping.d.len() > 3,
+            "{} modes below 300 Hz",
+            damping.d.len()
+        );
+        let total = deck.first_dof + deck.n_dofs;
+        let mut dense = Assembly::new(total);
+        damping.add_dense(&mut dense);
+        let csr = dense.to_csr();
+        let w: Vec<f64> = (0..total).map(|i| (0.4 * i as f64).sin()).collect();
+        let mut want = vec![0.5; total];
+        csr.mul_add(&w, &mut want);
+        let mut got = vec![0.5; total];
+        damping.mul_add(&w, &mut got);
+        let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (g, x) in got.iter().zip(&want) {
+            assert!((g - x).abs() <= 1e-12 * scale, "{g} vs {x}");
+        }
+        assert_eq!(got[..deck.first_dof], [0.5; 3], "nothing outside the deck");
+    }
+}
