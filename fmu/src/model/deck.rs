@@ -318,6 +318,32 @@ fn lock<T>(cache: &Mutex<Solved<T>>) -> std::sync::MutexGuard<'_, Solved<T>> {
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// Empties both memos: run when this library is unloaded (or the process exits). The memos'
+/// memory belongs to the library; an importer that unloads the FMU must get all of it back,
+/// not have it left behind by statics that are no longer mapped.
+extern "C" fn forget_solved() {
+    fn forget<T>(cache: &Mutex<Solved<T>>) {
+        let mut memo = match cache.try_lock() {
+            Ok(memo) => memo,
+            Err(std::sync::TryLockError::Poisoned(poisoned)) => poisoned.into_inner(),
+            // At exit another thread may still hold it: leave it then, rather than wait.
+            Err(std::sync::TryLockError::WouldBlock) => return,
+        };
+        *memo = Solved::new();
+    }
+    forget(&MODES);
+    forget(&FREQUENCIES);
+}
+
+// SAFETY: `.fini_array` holds pointers to functions that take and return nothing, which the
+// dynamic loader calls when this object is unloaded (dlclose) or the process exits.
+// `forget_solved` is such a function; it waits for no lock and only drops owned values, so it
+// neither blocks nor unwinds.
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".fini_array")]
+static FORGET_SOLVED: extern "C" fn() = forget_solved;
+
 impl Deck {
     /// Every natural mode of the deck alone, dense: circular frequencies [rad/s] ascending and
     /// M-orthonormal mode shapes (columns, on the deck's DOFs counted from `first_dof`), with
