@@ -153,9 +153,12 @@ def runs_in(log: Path) -> int:
 
 
 def dask_sweep(*args, timeout=TIMEOUT, **popen) -> subprocess.Popen:
+    # Ctrl-C must reach the sweep even where these tests run as a background job, whose shell
+    # ignores SIGINT, an ignorance every child inherits (and Python then keeps).
     return subprocess.Popen(
         [sys.executable, "-m", "railbridge_dask.cli", "sweep", *map(str, args)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, cwd=REPO, **popen,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, cwd=REPO,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL), **popen,
     )
 
 
