@@ -47,8 +47,7 @@ impl ModalDeck {
     ) -> Result<ModalDeck, String> {
         let (omega, shapes, _, _) = modes;
         let n = shapes.nrows();
-        let w_max = 2.0 * std::f64::consts::PI * f_max;
-        let beta = 2.0 * xi / w_max;
+        let (w_max, beta) = cut_off(xi, f_max);
         let r = omega
             .iter()
             .take_while(|&&w| w <= KEPT_MODES_FACTOR * w_max)
@@ -173,17 +172,24 @@ pub struct ModalDamping {
     /// U = M Φ of the modes up to ω_max, column-major (n rows), and their d_i.
     u: Vec<f64>,
     d: Vec<f64>,
+    /// β = 2ξ_b/ω_max, the factor of K in C.
+    pub beta: f64,
     products: Products,
 }
 
+/// ω_max = 2π f_max and β = 2ξ_b/ω_max of `damping_model` modal (docs/model.md).
+fn cut_off(xi: f64, f_max: f64) -> (f64, f64) {
+    let w_max = 2.0 * std::f64::consts::PI * f_max;
+    (w_max, 2.0 * xi / w_max)
+}
+
 impl ModalDamping {
-    /// From the deck's dense modes (`Deck::all_modes`), ξ_b and f_max [Hz]; β = 2ξ_b/ω_max is
-    /// the stiffness-proportional part the caller adds to C.
+    /// From the deck's dense modes (`Deck::all_modes`), ξ_b and f_max [Hz]; the caller adds
+    /// the stiffness-proportional part, `beta` K, to C.
     pub fn new(modes: &DeckModes, first: usize, xi: f64, f_max: f64) -> ModalDamping {
         let (omega, phi, m, _) = modes;
         let n = phi.nrows();
-        let w_max = 2.0 * std::f64::consts::PI * f_max;
-        let beta = 2.0 * xi / w_max;
+        let (w_max, beta) = cut_off(xi, f_max);
         let r = omega.iter().take_while(|&&w| w <= w_max).count();
         let m_phi = m * phi.get(.., ..r);
         let mut u = vec![0.0; n * r];
@@ -201,6 +207,7 @@ impl ModalDamping {
             n,
             u,
             d,
+            beta,
             products: Products::detect(),
         }
     }

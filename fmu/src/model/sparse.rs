@@ -837,13 +837,25 @@ mod tests {
             );
         }
         let paths: Vec<Path> = (0..n).map(|d| chol.forward_path(d)).collect();
-        for e in [0, band - 1, band, n - 1] {
+        inverse_entries_match_faer(&mut chol, &paths, [0, band - 1, band, n - 1]);
+    }
+
+    /// Every entry A⁻¹(d, e), for each column e given, from the forward paths equals faer's
+    /// full solve, both ways round.
+    fn inverse_entries_match_faer(
+        chol: &mut Cholesky,
+        paths: &[Path],
+        columns: impl IntoIterator<Item = usize>,
+    ) {
+        let n = paths.len();
+        for e in columns {
             let mut column = vec![0.0; n];
             column[e] = 1.0;
             chol.solve_with_faer(&mut column);
             for d in 0..n {
                 let entry = chol.inverse_entry(&paths[d], &paths[e]);
                 assert!((entry - column[d]).abs() < 1e-14, "({d}, {e})");
+                assert_eq!(entry, chol.inverse_entry(&paths[e], &paths[d]));
             }
         }
     }
@@ -861,16 +873,7 @@ mod tests {
             chol.factor.part.iter().all(|&v| v == 0.0),
             "work vector left clean"
         );
-        for e in 0..n {
-            let mut column = vec![0.0; n];
-            column[e] = 1.0;
-            chol.solve_with_faer(&mut column);
-            for d in 0..n {
-                let entry = chol.inverse_entry(&paths[d], &paths[e]);
-                assert!((entry - column[d]).abs() < 1e-14, "({d}, {e})");
-                assert_eq!(entry, chol.inverse_entry(&paths[e], &paths[d]));
-            }
-        }
+        inverse_entries_match_faer(&mut chol, &paths, 0..n);
     }
 
     /// Pieces of columns of A⁻¹ equal faer's full solves, whatever piece is read.

@@ -777,14 +777,9 @@ impl System {
                     // C = βK + Σ_{ω_i ≤ ω_max} d_i (Mφ_i)(Mφ_i)ᵀ (docs/model.md): βK here, the
                     // rest kept as its factors for the products and added densely to the
                     // factor's matrix below.
-                    let w_max = 2.0 * std::f64::consts::PI * p.damping_f_max;
-                    c.add_scaled(&k_deck, 2.0 * p.xi_b / w_max);
-                    modal_damping = Some(ModalDamping::new(
-                        &modes,
-                        deck.first_dof,
-                        p.xi_b,
-                        p.damping_f_max,
-                    ));
+                    let md = ModalDamping::new(&modes, deck.first_dof, p.xi_b, p.damping_f_max);
+                    c.add_scaled(&k_deck, md.beta);
+                    modal_damping = Some(md);
                 }
                 deck_modes = Some(modes);
             }
