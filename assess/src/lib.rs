@@ -4,7 +4,7 @@
 //! [`railbridge::jobs`] layer), then every check a 2D model can make, per span.
 //!
 //! [`bridge`] reads the bridge files, [`train`] describes the trains, [`clauses`] holds the
-//! standards' formulas and limits, [`statics`] the static deflections (φ'_dyn, LM71),
+//! standards' formulas and limits, [`statics`] the static load effects (φ'_dyn, LM71, the design load),
 //! [`filter`] the acceleration low-pass, [`checks`] the pass/fail rules, [`output`] writes
 //! checks.csv, the envelopes, the plots and report.md.
 //!
@@ -177,6 +177,12 @@ pub struct Response {
     /// Largest kink of the track at each support, left to right [rad] (empty where the FMU
     /// has no `support_rotation_max[j]`).
     pub support_rotation: Vec<f64>,
+    /// Largest sagging moment, largest hogging moment (as a magnitude) [N·m] and largest |shear|
+    /// [N] of each span, over every element end of the span (`span_m_max[k]`, `−span_m_min[k]`,
+    /// `span_v_max[k]`; empty where the FMU has no load effects).
+    pub span_m_sag: Vec<f64>,
+    pub span_m_hog: Vec<f64>,
+    pub span_v: Vec<f64>,
     /// Wall time of the run [s].
     pub wall: f64,
     /// CPU time of the run's worker thread [s] (NaN where unknown).
@@ -216,6 +222,10 @@ pub struct TrainResult {
     pub static_span_w: Vec<f64>,
     /// Static load effects of each span under the train (the same girder and positions).
     pub static_effects: Vec<statics::SpanEffects>,
+    /// The same train's static effects at the FMU's sections only (the girder meshed as the
+    /// FMU's deck, an axle on every node in turn): the static side of every φ'_dyn, so that
+    /// the FMU's sampling between nodes cancels in the ratio ([`phi_dyn`]).
+    pub section_effects: Vec<statics::SpanEffects>,
     pub responses: Vec<Response>,
     /// The crossings that failed (speed [km/h], why): a train with any is not assessed.
     pub failed: Vec<(f64, String)>,
@@ -318,6 +328,11 @@ pub fn job(
     }
     if av.load_effects {
         outputs.extend((1..=n + 1).map(|j| format!("support_rotation_max[{j}]")));
+        for k in 1..=n {
+            outputs.extend(
+                ["span_m_max", "span_m_min", "span_v_max"].map(|name| format!("{name}[{k}]")),
+            );
+        }
     }
     if av.train && train.cars {
         outputs.extend(["train_car_a_max", "unloading_max", "contact_force_min"].map(String::from));
@@ -399,6 +414,9 @@ pub fn reduce(
         unloading: None,
         contact_min: None,
         support_rotation: Vec::new(),
+        span_m_sag: Vec::new(),
+        span_m_hog: Vec::new(),
+        span_v: Vec::new(),
         wall: 0.0,
         cpu: f64::NAN,
     };
@@ -406,6 +424,13 @@ pub fn reduce(
         for j in 1..=n_spans + 1 {
             r.support_rotation
                 .push(last(result, &format!("support_rotation_max[{j}]"))?);
+        }
+        for k in 1..=n_spans {
+            r.span_m_sag
+                .push(last(result, &format!("span_m_max[{k}]"))?);
+            r.span_m_hog
+                .push(-last(result, &format!("span_m_min[{k}]"))?);
+            r.span_v.push(last(result, &format!("span_v_max[{k}]"))?);
         }
     }
     for k in 1..=n_spans {
@@ -598,12 +623,19 @@ fn prepare(
         let lm71_phi = girder.lm71_span_maxima(phi_max);
         plausible_lm71_deflection(bridge, &lm71_phi)?;
         let design_effects = design_effects(&girder, bridge, &phi);
+        let sections = Girder::meshed_as_fmu(
+            &bridge.spans,
+            bridge.ei(),
+            bridge.continuous,
+            bridge.element_length,
+        );
         let trains = trains
             .iter()
             .map(|train| TrainResult {
                 train: train.clone(),
                 static_span_w: girder.span_envelope(&train.axles, STATIC_STEP),
                 static_effects: girder.span_effects(&train.axles, STATIC_STEP),
+                section_effects: sections.section_effects(&train.axles, STATIC_STEP),
                 responses: Vec::new(),
                 failed: Vec::new(),
             })
@@ -958,19 +990,48 @@ fn speed_range(curve: &[(f64, f64)]) -> (f64, f64) {
     )
 }
 
-/// 1 + φ'_dyn + φ''/2 of span k in the run r (EN 1991-2 §6.4.6.5(3)): φ'_dyn from the
-/// dynamic and static span maxima, φ'' of Annex C with its v the maximum permitted speed (the
-/// line speed; Annex C's α = v/22 ≤ 1, not the run's speed), n0 the deck's f1 [Hz].
+/// φ'_dyn of a load effect of span k in the run r (EN 1991-2 §6.4.6.5(3): max |y_dyn / y_stat|
+/// − 1 of the effect itself), and the effect it was taken from. The dynamic side is the FMU's
+/// envelope of the effect, read at its sections (the deck's nodes and element ends); the static
+/// side is the same train's static effect at the same sections
+/// ([`TrainResult::section_effects`]), so that the peak between two nodes, which both miss
+/// alike, cancels (against the exact moment it would make φ'_dyn 1.9 % low with 5 m elements
+/// on 20 m spans). Where the FMU has no moment and shear envelopes, the deflection's φ'_dyn
+/// stands for them.
+pub fn phi_dyn(
+    tr: &TrainResult,
+    r: &Response,
+    k: usize,
+    effect: checks::Effect,
+) -> (f64, checks::Effect) {
+    use checks::Effect;
+    let s = &tr.section_effects[k];
+    let from_deflection = (r.span_w[k] / s.deflection - 1.0, Effect::Deflection);
+    let (dynamic, stat) = match effect {
+        Effect::Deflection => return from_deflection,
+        Effect::SaggingMoment => (r.span_m_sag.get(k), s.sagging),
+        Effect::HoggingMoment => (r.span_m_hog.get(k), -s.hogging),
+        Effect::Shear => (r.span_v.get(k), s.shear),
+    };
+    match dynamic {
+        Some(&d) => (d / stat - 1.0, effect),
+        None => from_deflection,
+    }
+}
+
+/// 1 + φ'_dyn + φ''/2 of a load effect of span k in the run r (EN 1991-2 §6.4.6.5(3)): φ'_dyn
+/// from [`phi_dyn`], φ'' of Annex C with its v the maximum permitted speed (the line speed;
+/// Annex C's α = v/22 ≤ 1, not the run's speed), n0 the deck's f1 [Hz].
 pub fn dynamic_factor(
     a: &BridgeAssessment,
     tr: &TrainResult,
     r: &Response,
     k: usize,
     n0: f64,
+    effect: checks::Effect,
 ) -> f64 {
-    let phi_dyn = r.span_w[k] / tr.static_span_w[k] - 1.0;
     let phi_irr = clauses::phi_irregularities(a.l_phi[k], n0, a.bridge.line_speed / 3.6);
-    1.0 + phi_dyn + phi_irr / 2.0
+    1.0 + phi_dyn(tr, r, k, effect).0 + phi_irr / 2.0
 }
 
 /// One check's value and limit at every speed run for a train on a bridge.
@@ -1006,7 +1067,10 @@ pub fn points(a: &BridgeAssessment, tr: &TrainResult, check: Check) -> Vec<Point
                 Some(per_span(r, &|k| (r.span_a[k], limit)))
             }
             Check::DynamicFactor => Some(per_span(r, &|k| {
-                (dynamic_factor(a, tr, r, k, n0), a.phi[k])
+                (
+                    dynamic_factor(a, tr, r, k, n0, checks::Effect::Deflection),
+                    a.phi[k],
+                )
             })),
             Check::DesignLoadCover(effect) => {
                 // Hogging only where the design load hogs (continuous decks).
@@ -1015,9 +1079,8 @@ pub fn points(a: &BridgeAssessment, tr: &TrainResult, check: Check) -> Vec<Point
                     per_span(r, &|k| {
                         let design = a.design_effects[k].of(effect).0;
                         if design > 0.0 {
-                            // φ'_dyn from the deflection (the FMU's span envelopes), applied
-                            // to every effect.
-                            let value = dynamic_factor(a, tr, r, k, n0)
+                            // φ'_dyn of the effect itself.
+                            let value = dynamic_factor(a, tr, r, k, n0, effect)
                                 * train_effect(tr, k, effect)
                                 / design;
                             (value, 1.0)

@@ -942,10 +942,13 @@ fn report(
          steps) over the speeds and spans, divided by Φ × α × the greater of LM71 and (on a \
          continuous deck) SW/0's static effect on the same span (α = {}); at most 1, a design \
          for the static load covers the train (§6.4.6.5(3), eq. 6.15). φ'_dyn = max dynamic / \
-         max static deflection − 1 per span (the dynamic from the FMU's `span_w_max[k]`), used \
-         for every effect until the FMU gives moment and shear envelopes; φ'' of Annex C at the \
-         line speed. The factors themselves are in dynamic_factors.csv (EN 1991-2 sets them no \
-         limit).",
+         max static effect − 1 per span and effect, each from its own envelope (the FMU's \
+         `span_w_max[k]`, `span_m_max[k]`, `span_m_min[k]`, `span_v_max[k]`) against the \
+         train's static effect at the same sections (the girder meshed as the FMU's deck, an \
+         axle on every node in turn), so that the peak between two nodes, which both miss \
+         alike, cancels; φ'' of Annex C at \
+         the line speed. The factors themselves are in dynamic_factors.csv (EN 1991-2 sets them \
+         no limit; `phi_dyn_from` names the envelope each φ'_dyn comes from).",
         crate::STATIC_STEP,
         b.alpha
     );
@@ -1177,7 +1180,8 @@ pub fn against_lm71(a: &BridgeAssessment) -> Option<(f64, String, f64, usize)> {
             .filter(|r| r.speed >= v0 - 1e-9 && r.speed <= v1 + 1e-9)
         {
             for k in 0..a.bridge.spans.len() {
-                let design = dynamic_factor(a, tr, r, k, n0) * tr.static_span_w[k];
+                let design = dynamic_factor(a, tr, r, k, n0, crate::checks::Effect::Deflection)
+                    * tr.static_span_w[k];
                 // α × LM71 × Φ: the load the line is classified for (§6.3.2(3)).
                 let ratio = design / (a.bridge.alpha * a.lm71_phi[k]);
                 if ratio.is_finite() && worst.as_ref().is_none_or(|w| ratio > w.0) {
@@ -1457,15 +1461,6 @@ pub fn dynamic_factor_rows(a: &BridgeAssessment) -> String {
     let mut text = String::new();
     for tr in &a.trains {
         for k in 0..a.bridge.spans.len() {
-            let worst = tr
-                .responses
-                .iter()
-                .filter(|r| r.speed >= v0 - 1e-9 && r.speed <= v1 + 1e-9)
-                .map(|r| (r, dynamic_factor(a, tr, r, k, n0)))
-                .filter(|(_, f)| f.is_finite())
-                .max_by(|x, y| x.1.total_cmp(&y.1));
-            let Some((r, factor)) = worst else { continue };
-            let phi_dyn = r.span_w[k] / tr.static_span_w[k] - 1.0;
             let phi_irr = clauses::phi_irregularities(a.l_phi[k], n0, a.bridge.line_speed / 3.6);
             for effect in crate::checks::Effect::ALL {
                 if effect == crate::checks::Effect::HoggingMoment
@@ -1473,15 +1468,26 @@ pub fn dynamic_factor_rows(a: &BridgeAssessment) -> String {
                 {
                     continue;
                 }
+                // Each effect's own largest factor, and the speed it was reached at.
+                let worst = tr
+                    .responses
+                    .iter()
+                    .filter(|r| r.speed >= v0 - 1e-9 && r.speed <= v1 + 1e-9)
+                    .map(|r| (r, dynamic_factor(a, tr, r, k, n0, effect)))
+                    .filter(|(_, f)| f.is_finite())
+                    .max_by(|x, y| x.1.total_cmp(&y.1));
+                let Some((r, factor)) = worst else { continue };
+                let (phi_dyn, from) = crate::phi_dyn(tr, r, k, effect);
                 let _ = writeln!(
                     text,
-                    "{},{},{},{},{phi_dyn},{phi_irr},{factor},{},{},deflection,{}",
+                    "{},{},{},{},{phi_dyn},{phi_irr},{factor},{},{},{},{}",
                     a.bridge.name,
                     tr.train.name,
                     k + 1,
                     effect.name(),
                     a.phi[k],
                     r.speed,
+                    from.name(),
                     a.bridge.variant.key()
                 );
             }

@@ -1,7 +1,9 @@
-//! Static deflections of the deck girder under axle loads, for the dynamic increment φ'_dyn
-//! (EN 1991-2 §6.4.6.5(3)) and the LM71 deflection of A2.4.4.3.2: Euler–Bernoulli beam
-//! elements (cubic Hermite, exact at the nodes for point loads), a banded Cholesky factor
-//! computed once, one solve per train position. Independent of the FMU's own deck model.
+//! Static load effects of the deck girder (deflections, moments, shears) under axle loads and
+//! the load models, for the dynamic increment φ'_dyn and the design load (EN 1991-2
+//! §6.4.6.5(3)) and the LM71 deflection of A2.4.4.3.2: Euler–Bernoulli beam elements (cubic
+//! Hermite, exact at the nodes for point loads), a banded Cholesky factor computed once, one
+//! solve per train position. Independent of the FMU's own deck model; meshed as the FMU's
+//! deck where φ'_dyn needs the effects at the FMU's own sections.
 
 /// An axle of a train: distance behind the first axle [m] and static load [N], downward.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,6 +24,9 @@ pub struct Girder {
     factor: Vec<[f64; BAND + 1]>,
     /// Nodes on a support (w = 0).
     supports: Vec<usize>,
+    /// Per span, the element whose middle is the span's where that is no node (an odd number
+    /// of elements): its deflection there, interpolated, counts too, as in the FMU's envelope.
+    midspans: Vec<Option<usize>>,
     spans: Vec<f64>,
     ei: f64,
 }
@@ -34,14 +39,35 @@ impl Girder {
     /// span ends, continuous over the piers or not, meshed with elements of at most
     /// `max_element` m.
     pub fn new(spans: &[f64], ei: f64, continuous: bool, max_element: f64) -> Girder {
+        // An even number of elements, so that the midspan is a node.
+        let counts: Vec<usize> = spans
+            .iter()
+            .map(|&l| ((l / max_element / 2.0).ceil().max(1.0) as usize) * 2)
+            .collect();
+        Girder::with_elements(spans, ei, continuous, &counts)
+    }
+
+    /// The same girder meshed as the FMU meshes its deck (`fmu/src/model/deck.rs`): each span
+    /// in round(L / `l_be`) ≥ 1 equal elements. Its node effects are the FMU's sections', so
+    /// the FMU's element-end envelopes at a crawl equal them (docs/model.md, load effects).
+    pub fn meshed_as_fmu(spans: &[f64], ei: f64, continuous: bool, l_be: f64) -> Girder {
+        let counts: Vec<usize> = spans
+            .iter()
+            .map(|&l| ((l / l_be).round() as usize).max(1))
+            .collect();
+        Girder::with_elements(spans, ei, continuous, &counts)
+    }
+
+    /// A girder with `counts[k]` equal elements on span k.
+    fn with_elements(spans: &[f64], ei: f64, continuous: bool, counts: &[usize]) -> Girder {
         let mut x: Vec<f64> = Vec::new();
         let mut span_of = Vec::new();
         let mut elements = Vec::new();
         let mut supports = Vec::new();
+        let mut midspans = Vec::new();
         let mut x0 = 0.0;
-        for (k, &l) in spans.iter().enumerate() {
-            // An even number of elements, so that the midspan is a node.
-            let n = ((l / max_element / 2.0).ceil().max(1.0) as usize) * 2;
+        for (k, (&l, &n)) in spans.iter().zip(counts).enumerate() {
+            midspans.push((n % 2 == 1).then_some(elements.len() + n / 2));
             let first = if continuous && k > 0 {
                 x.len() - 1
             } else {
@@ -93,6 +119,7 @@ impl Girder {
             elements,
             factor: cholesky_band(band),
             supports,
+            midspans,
             spans: spans.to_vec(),
             ei,
         }
@@ -334,13 +361,42 @@ impl Girder {
     /// Every load effect of each span while the train of `axles` crosses the girder (as
     /// [`Girder::span_envelope`]).
     pub fn span_effects(&self, axles: &[Axle], step: f64) -> Vec<SpanEffects> {
-        let mut out = vec![SpanEffects::default(); self.spans.len()];
         let length = axles.iter().map(|a| a.offset).fold(0.0, f64::max);
         let total: f64 = self.spans.iter().sum();
         let positions = ((total + length) / step).ceil() as usize;
+        self.effects_at(axles, (0..=positions).map(|n| n as f64 * step))
+    }
+
+    /// [`Girder::span_effects`] at the girder's nodes only (and the middle of a span with an
+    /// odd number of elements, for the deflection), with the train's first axle at every
+    /// `step` m and also wherever an axle stands on a node: a moment's influence line at a node
+    /// kinks there and a shear's jumps, so the nodes' largest effects come with an axle on one
+    /// (a grid alone misses them by up to step/2 of the influence line's slope). Meant for a
+    /// girder meshed as the FMU's deck ([`Girder::meshed_as_fmu`]), whose envelopes read the
+    /// element ends only.
+    pub fn section_effects(&self, axles: &[Axle], step: f64) -> Vec<SpanEffects> {
+        let length = axles.iter().map(|a| a.offset).fold(0.0, f64::max);
+        let total: f64 = self.spans.iter().sum();
+        let grid = ((total + length) / step).ceil() as usize;
+        let mut fronts: Vec<f64> = (0..=grid).map(|n| n as f64 * step).collect();
+        let mids = self.midspans.iter().flatten().map(|&e| {
+            let (a, b, _) = self.elements[e];
+            0.5 * (self.x[a] + self.x[b])
+        });
+        for x in self.x.iter().copied().chain(mids) {
+            fronts.extend(axles.iter().map(|a| x + a.offset));
+        }
+        fronts.sort_by(f64::total_cmp);
+        fronts.dedup();
+        self.effects_at(axles, fronts.into_iter())
+    }
+
+    /// The span effects folded over the train's first axle at each of `fronts` [m].
+    fn effects_at(&self, axles: &[Axle], fronts: impl Iterator<Item = f64>) -> Vec<SpanEffects> {
+        let mut out = vec![SpanEffects::default(); self.spans.len()];
+        let total: f64 = self.spans.iter().sum();
         let mut loads = Vec::with_capacity(axles.len());
-        for n in 0..=positions {
-            let front = n as f64 * step;
+        for front in fronts {
             loads.clear();
             loads.extend(
                 axles
@@ -359,6 +415,15 @@ impl Girder {
     fn fold_effects(&self, loads: &[(f64, f64)], out: &mut [SpanEffects]) {
         let u = self.solve(loads);
         let (m, v) = self.moments_and_shears(&u, loads);
+        for (k, e) in self.midspans.iter().enumerate() {
+            if let &Some(e) = e {
+                let (a, b, h) = self.elements[e];
+                let n = hermite(0.5, h);
+                let w =
+                    n[0] * u[2 * a] + n[1] * u[2 * a + 1] + n[2] * u[2 * b] + n[3] * u[2 * b + 1];
+                out[k].deflection = out[k].deflection.max(w.abs());
+            }
+        }
         for i in 0..self.x.len() {
             let k = self.span_of[i];
             let o = &mut out[k];
@@ -663,6 +728,28 @@ mod tests {
             fx[0].hogging
         );
         assert_eq!(fx[0].hogging, fx[1].hogging);
+    }
+
+    #[test]
+    fn section_effects_put_an_axle_on_every_node() {
+        // A force over a 20 m span in three elements (the FMU's sections at L/3 and 2L/3): the
+        // largest node moment is P (L/3)(2L/3)/L = 2PL/9, with the force on the node; a 0.25 m
+        // grid puts it at 6.5 or 6.75 m, never on 20/3. The end shear next to a support is P.
+        let (l, p) = (20.0, 1.0e5);
+        let g = Girder::meshed_as_fmu(&[l], 1.0e9, false, l / 3.0);
+        assert_eq!(g.x.len(), 4);
+        let force = [Axle {
+            offset: 0.0,
+            load: p,
+        }];
+        let at_nodes = g.section_effects(&force, 0.25)[0];
+        assert!((at_nodes.sagging / (2.0 * p * l / 9.0) - 1.0).abs() < 1e-9);
+        assert!((at_nodes.shear / p - 1.0).abs() < 1e-9);
+        let on_grid = g.span_effects(&force, 0.25)[0];
+        assert!(on_grid.sagging < 0.995 * at_nodes.sagging);
+        // round(L / l_be) elements, as the FMU's deck has.
+        let g = Girder::meshed_as_fmu(&[20.0, 31.0], 1.0e9, true, 5.16);
+        assert_eq!(g.elements.len(), 4 + 6);
     }
 
     #[test]

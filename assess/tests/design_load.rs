@@ -110,3 +110,59 @@ fn a_crawling_force_against_lm71_closed_forms() {
         .is_empty()
     );
 }
+
+/// φ'_dyn of the moment and the shear from their own envelopes, on the FMU's sections: a
+/// force crawling over a 20 m span meshed in three elements. The FMU's element ends are at
+/// L/3 and 2L/3, so its largest sagging moment is P (L/3)(2L/3)/L = 2PL/9, 11 % under the
+/// midspan's PL/4 (closed forms of a simply supported beam). φ'_dyn compares it with the static
+/// moment at the same sections, so at a crawl it is ≈ 0, and the design-load cover still uses
+/// the train's exact PL/4.
+#[test]
+fn phi_dyn_of_moment_and_shear_from_the_fmus_sections() {
+    const L: f64 = 20.0;
+    let text = common::span_file(L, EI, MASS, 0.02, L / 3.0);
+    let bridge = Bridge::from_text(&text, Path::new("coarse.toml")).unwrap();
+    let runner = common::runner();
+    let plan = SpeedPlan {
+        top_speed: 0.0,
+        only: Some(vec![CRAWL]),
+        refine: false,
+    };
+    let progress = Progress::new("test", false);
+    let (a, failures) = assess::assess(
+        &runner,
+        &[bridge],
+        &[Train::moving_force(P)],
+        &plan,
+        &progress,
+    )
+    .unwrap();
+    assert!(failures.is_empty(), "{failures:?}");
+    let tr = &a[0].trains[0];
+    let r = &tr.responses[0];
+
+    // The FMU's envelopes at its sections, against the closed forms.
+    let m_sections = 2.0 * P * L / 9.0;
+    assert!(
+        (r.span_m_sag[0] / m_sections - 1.0).abs() < 2e-3,
+        "span_m_max {} against 2PL/9 = {m_sections}",
+        r.span_m_sag[0]
+    );
+    // The shear next to a support: the whole force.
+    assert!(
+        (r.span_v[0] / P - 1.0).abs() < 2e-3,
+        "span_v_max {} against P",
+        r.span_v[0]
+    );
+    // The train's static moment for the cover is the exact midspan one.
+    assert!((tr.static_effects[0].sagging / (P * L / 4.0) - 1.0).abs() < 1e-3);
+    for effect in [Effect::SaggingMoment, Effect::Shear, Effect::Deflection] {
+        let (phi_dyn, from) = assess::phi_dyn(tr, r, 0, effect);
+        eprintln!("{effect:?}: φ'_dyn {phi_dyn:.3e} from {from:?}");
+        assert_eq!(from, effect);
+        assert!(
+            phi_dyn.abs() < 1e-3,
+            "{effect:?}: φ'_dyn {phi_dyn} at a crawl"
+        );
+    }
+}
