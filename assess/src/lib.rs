@@ -595,66 +595,111 @@ impl SpeedPlan {
 }
 
 /// Every bridge with every train before any run: the deck's frequencies, the model of the
-/// runs, Φ, the static responses.
+/// runs, Φ, the static responses; the bridges (and their variants) on every core at once,
+/// each one's work in the same order as alone, so the results do not depend on the cores.
 fn prepare(
     bridges: &[Bridge],
     trains: &[Train],
     plan: &SpeedPlan,
 ) -> anyhow::Result<Vec<BridgeAssessment>> {
-    let mut assessments = Vec::new();
-    for bridge in bridges {
-        let (frequencies, cutoff, model) = model_of_runs(bridge)?;
-        plausible_frequency(bridge, &frequencies)?;
-        let girder = Girder::new(
-            &bridge.spans,
-            bridge.ei(),
-            bridge.continuous,
-            STATIC_ELEMENT,
-        );
-        let l_phi: Vec<f64> = (0..bridge.spans.len())
-            .map(|k| clauses::determinant_length(bridge, k))
+    parallel_map(bridges, |bridge| prepare_bridge(bridge, trains, plan))
+        .into_iter()
+        .collect()
+}
+
+/// `f` of every item, in the items' order, computed on every core (scoped threads taking the
+/// items in turn); a panic in `f` goes on in the caller.
+fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(items.len())
+        .max(1);
+    let next = AtomicUsize::new(0);
+    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut out = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(item) = items.get(i) else { break };
+                        out.push((i, f(item)));
+                    }
+                    out
+                })
+            })
             .collect();
-        let phi: Vec<f64> = l_phi
-            .iter()
-            .map(|&l| clauses::phi(bridge.maintenance, l))
-            .collect();
-        // A2.4.4.3.2(3): LM71 × Φ, α = 1; the governing Φ of the spans.
-        let phi_max = phi.iter().copied().fold(1.0, f64::max);
-        let lm71_phi = girder.lm71_span_maxima(phi_max);
-        plausible_lm71_deflection(bridge, &lm71_phi)?;
-        let design_effects = design_effects(&girder, bridge, &phi);
-        let sections = Girder::meshed_as_fmu(
-            &bridge.spans,
-            bridge.ei(),
-            bridge.continuous,
-            bridge.element_length,
-        );
-        let trains = trains
-            .iter()
-            .map(|train| TrainResult {
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+            .collect()
+    });
+    done.sort_by_key(|d| d.0);
+    done.into_iter().map(|d| d.1).collect()
+}
+
+/// [`prepare`] of one bridge.
+fn prepare_bridge(
+    bridge: &Bridge,
+    trains: &[Train],
+    plan: &SpeedPlan,
+) -> anyhow::Result<BridgeAssessment> {
+    let (frequencies, cutoff, model) = model_of_runs(bridge)?;
+    plausible_frequency(bridge, &frequencies)?;
+    let girder = Girder::new(
+        &bridge.spans,
+        bridge.ei(),
+        bridge.continuous,
+        STATIC_ELEMENT,
+    );
+    let l_phi: Vec<f64> = (0..bridge.spans.len())
+        .map(|k| clauses::determinant_length(bridge, k))
+        .collect();
+    let phi: Vec<f64> = l_phi
+        .iter()
+        .map(|&l| clauses::phi(bridge.maintenance, l))
+        .collect();
+    // A2.4.4.3.2(3): LM71 × Φ, α = 1; the governing Φ of the spans.
+    let phi_max = phi.iter().copied().fold(1.0, f64::max);
+    let lm71_phi = girder.lm71_span_maxima(phi_max);
+    plausible_lm71_deflection(bridge, &lm71_phi)?;
+    let design_effects = design_effects(&girder, bridge, &phi);
+    let sections = Girder::meshed_as_fmu(
+        &bridge.spans,
+        bridge.ei(),
+        bridge.continuous,
+        bridge.element_length,
+    );
+    let trains = trains
+        .iter()
+        .map(|train| {
+            let static_effects = girder.span_effects(&train.axles, STATIC_STEP);
+            TrainResult {
                 train: train.clone(),
-                static_span_w: girder.span_envelope(&train.axles, STATIC_STEP),
-                static_effects: girder.span_effects(&train.axles, STATIC_STEP),
+                // The same solves as the effects' (`Girder::span_envelope` alone gives the
+                // same numbers).
+                static_span_w: static_effects.iter().map(|e| e.deflection).collect(),
+                static_effects,
                 section_effects: sections.section_effects(&train.axles, STATIC_STEP),
                 responses: Vec::new(),
                 failed: Vec::new(),
-            })
-            .collect();
-        assessments.push(BridgeAssessment {
-            bridge: bridge.clone(),
-            frequencies,
-            cutoff,
-            model,
-            l_phi,
-            phi,
-            trains,
-            lm71_phi,
-            design_effects,
-            convergence: None,
-            trial: plan.only.clone(),
-        });
-    }
-    Ok(assessments)
+            }
+        })
+        .collect();
+    Ok(BridgeAssessment {
+        bridge: bridge.clone(),
+        frequencies,
+        cutoff,
+        model,
+        l_phi,
+        phi,
+        trains,
+        lm71_phi,
+        design_effects,
+        convergence: None,
+        trial: plan.only.clone(),
+    })
 }
 
 /// The static design load's effects of one span (Φ × α × LM71 or SW/0).

@@ -202,20 +202,27 @@ impl Girder {
         const Q: f64 = 80e3;
         let total: f64 = self.spans.iter().sum();
         let mut max = vec![0.0_f64; self.spans.len()];
+        // The axles: every placement on a 0.1 m grid of the group's centre, the same for
+        // every node's line, so each axle's element and place in it are found once.
+        let n = (total / 0.1).ceil() as usize;
+        let placements: Vec<[Option<(usize, f64)>; 4]> = (0..=n)
+            .map(|c| {
+                let centre = c as f64 * 0.1;
+                std::array::from_fn(|j| self.locate(centre + (j as f64 - 1.5) * SPACING))
+            })
+            .collect();
         for (i, &xi) in self.x.iter().enumerate() {
             let k = self.span_of[i];
             // The influence line of w(xi) is the deflection line under a unit load at xi
             // (Maxwell's reciprocity).
             let line = self.deflection(&[(xi, 1.0)]);
-            let at = |x: f64| self.interpolate(&line, x);
-            // The axles: every placement on a 0.1 m grid of the group's centre.
             let mut best = 0.0_f64;
             let mut best_centre = xi;
-            let n = (total / 0.1).ceil() as usize;
-            for c in 0..=n {
+            for (c, axles) in placements.iter().enumerate() {
                 let centre = c as f64 * 0.1;
-                let w: f64 = (0..4)
-                    .map(|j| at(centre + (j as f64 - 1.5) * SPACING))
+                let w: f64 = axles
+                    .iter()
+                    .map(|&at| self.interpolate_at(&line, at))
                     .sum::<f64>()
                     * AXLE;
                 if w > best {
@@ -232,7 +239,12 @@ impl Girder {
 
     /// A node field at x, linear between nodes (0 off the girder).
     fn interpolate(&self, field: &[f64], x: f64) -> f64 {
-        match self.locate(x) {
+        self.interpolate_at(field, self.locate(x))
+    }
+
+    /// [`Girder::interpolate`] at a place already located (element, ξ).
+    fn interpolate_at(&self, field: &[f64], at: Option<(usize, f64)>) -> f64 {
+        match at {
             Some((e, xi)) => {
                 let (a, b, _) = self.elements[e];
                 field[a] * (1.0 - xi) + field[b] * xi
@@ -728,6 +740,27 @@ mod tests {
             fx[0].hogging
         );
         assert_eq!(fx[0].hogging, fx[1].hogging);
+    }
+
+    #[test]
+    fn the_effects_deflection_is_the_envelope_to_the_bit() {
+        // The assessment takes a train's static deflection from `span_effects` (the same
+        // solves); `span_envelope` must give the same numbers on a continuous deck and on a
+        // chain of simple spans.
+        let axles: Vec<Axle> = (0..12)
+            .map(|i| Axle {
+                offset: 2.5 * i as f64 + if i % 2 == 1 { 0.3 } else { 0.0 },
+                load: 1.7e5,
+            })
+            .collect();
+        for continuous in [true, false] {
+            let g = Girder::new(&[23.0, 31.5, 23.0], 4.0e10, continuous, 1.0);
+            let w = g.span_envelope(&axles, 0.25);
+            let fx = g.span_effects(&axles, 0.25);
+            for (wk, fk) in w.iter().zip(&fx) {
+                assert_eq!(wk.to_bits(), fk.deflection.to_bits());
+            }
+        }
     }
 
     #[test]
