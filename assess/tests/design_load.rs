@@ -8,11 +8,10 @@ mod common;
 
 use std::path::Path;
 
-use railbridge::jobs::Progress;
 use railbridge_assess::bridge::Bridge;
 use railbridge_assess::checks::{Check, Effect, verdict};
 use railbridge_assess::train::Train;
-use railbridge_assess::{self as assess, SpeedPlan, points};
+use railbridge_assess::{self as assess, points};
 
 const L: f64 = 40.0;
 const EI: f64 = 2.0e11;
@@ -24,22 +23,12 @@ const CRAWL: f64 = 5.0;
 fn a_crawling_force_against_lm71_closed_forms() {
     let text = common::span_file(L, EI, MASS, 0.02, 1.0);
     let bridge = Bridge::from_text(&text, Path::new("crawl.toml")).unwrap();
-    let runner = common::runner();
-    let plan = SpeedPlan {
-        top_speed: 0.0,
-        only: Some(vec![CRAWL]),
-        refine: false,
-    };
-    let progress = Progress::new("test", false);
-    let (a, failures) = assess::assess(
-        &runner,
+    let a = common::assess_at(
+        &common::runner(),
         &[bridge],
         &[Train::moving_force(P)],
-        &plan,
-        &progress,
-    )
-    .unwrap();
-    assert!(failures.is_empty(), "{failures:?}");
+        &[CRAWL],
+    );
 
     // Φ2 of eq. 6.4 with L_Φ = L (Table 6.2 case 5.1).
     let phi2 = (1.44 / (L.sqrt() - 0.2) + 0.82).clamp(1.0, 1.67);
@@ -122,22 +111,12 @@ fn phi_dyn_of_moment_and_shear_from_the_fmus_sections() {
     const L: f64 = 20.0;
     let text = common::span_file(L, EI, MASS, 0.02, L / 3.0);
     let bridge = Bridge::from_text(&text, Path::new("coarse.toml")).unwrap();
-    let runner = common::runner();
-    let plan = SpeedPlan {
-        top_speed: 0.0,
-        only: Some(vec![CRAWL]),
-        refine: false,
-    };
-    let progress = Progress::new("test", false);
-    let (a, failures) = assess::assess(
-        &runner,
+    let a = common::assess_at(
+        &common::runner(),
         &[bridge],
         &[Train::moving_force(P)],
-        &plan,
-        &progress,
-    )
-    .unwrap();
-    assert!(failures.is_empty(), "{failures:?}");
+        &[CRAWL],
+    );
     let tr = &a[0].trains[0];
     let r = &tr.responses[0];
 

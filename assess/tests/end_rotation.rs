@@ -10,11 +10,10 @@ mod common;
 
 use std::path::Path;
 
-use railbridge::jobs::Progress;
 use railbridge_assess::bridge::Bridge;
 use railbridge_assess::checks::{Check, verdict};
+use railbridge_assess::points;
 use railbridge_assess::train::Train;
-use railbridge_assess::{self as assess, SpeedPlan, points};
 
 const L: f64 = 20.0;
 const EI: f64 = 8.0e9;
@@ -32,22 +31,12 @@ fn chain(continuous: bool) -> Bridge {
 
 #[test]
 fn a_crawling_force_turns_the_deck_ends_as_the_closed_form_says() {
-    let runner = common::runner();
-    let plan = SpeedPlan {
-        top_speed: 0.0,
-        only: Some(vec![CRAWL]),
-        refine: false,
-    };
-    let progress = Progress::new("test", false);
-    let (a, failures) = assess::assess(
-        &runner,
+    let a = common::assess_at(
+        &common::runner(),
         &[chain(false), chain(true)],
         &[Train::moving_force(P)],
-        &plan,
-        &progress,
-    )
-    .unwrap();
-    assert!(failures.is_empty(), "{failures:?}");
+        &[CRAWL],
+    );
     let theta_max = P * L * L / (9.0 * 3.0_f64.sqrt() * EI);
 
     // The simply supported chain: every support kinks by θ_max.

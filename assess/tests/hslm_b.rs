@@ -8,10 +8,8 @@ mod common;
 
 use std::path::Path;
 
-use railbridge::jobs::Progress;
 use railbridge_assess::bridge::Bridge;
 use railbridge_assess::train::{self, Train};
-use railbridge_assess::{self as assess, SpeedPlan};
 
 #[test]
 fn hslm_b_crawls_as_its_n_forces_d_apart() {
@@ -21,15 +19,7 @@ fn hslm_b_crawls_as_its_n_forces_d_apart() {
     let trains = train::resolve(&[format!("hslm_b:{n}:{d}")]).unwrap();
     assert_eq!(trains[0].name, "hslm_b_n12_d3");
     assert_eq!(trains[0].axles.len(), n as usize);
-    let plan = SpeedPlan {
-        top_speed: 0.0,
-        only: Some(vec![5.0]),
-        refine: false,
-    };
-    let progress = Progress::new("test", false);
-    let (a, failures) =
-        assess::assess(&common::runner(), &[bridge], &trains, &plan, &progress).unwrap();
-    assert!(failures.is_empty(), "{failures:?}");
+    let a = common::assess_at(&common::runner(), &[bridge], &trains, &[5.0]);
 
     let w_unit = |x: f64| {
         if !(0.0..=l).contains(&x) {

@@ -9,11 +9,10 @@ mod common;
 
 use std::path::Path;
 
-use railbridge::jobs::Progress;
 use railbridge_assess::bridge::Bridge;
 use railbridge_assess::checks::{Check, verdict};
+use railbridge_assess::points;
 use railbridge_assess::train::Train;
-use railbridge_assess::{self as assess, SpeedPlan, points};
 
 const SPEED: f64 = 150.0;
 
@@ -24,22 +23,12 @@ fn bridge() -> Bridge {
 
 /// (value, limit) of `check` for the force `p` at SPEED.
 fn measure(p: f64, check: Check) -> (f64, f64, bool) {
-    let runner = common::runner();
-    let plan = SpeedPlan {
-        top_speed: 0.0,
-        only: Some(vec![SPEED]),
-        refine: false,
-    };
-    let progress = Progress::new("test", false);
-    let (a, failures) = assess::assess(
-        &runner,
+    let a = common::assess_at(
+        &common::runner(),
         &[bridge()],
         &[Train::moving_force(p)],
-        &plan,
-        &progress,
-    )
-    .unwrap();
-    assert!(failures.is_empty(), "{failures:?}");
+        &[SPEED],
+    );
     let pts = points(&a[0], &a[0].trains[0], check);
     let v = verdict(&pts, (SPEED, SPEED)).unwrap();
     (v.worst.value, v.worst.limit, v.pass)
@@ -78,21 +67,12 @@ fn dynamic_factor_just_above_and_below() {
     let bridge = Bridge::from_text(&text, Path::new("phi.toml")).unwrap();
     let runner = common::runner();
     let at = |speed: f64| {
-        let plan = SpeedPlan {
-            top_speed: 0.0,
-            only: Some(vec![speed]),
-            refine: false,
-        };
-        let progress = Progress::new("test", false);
-        let (a, failures) = assess::assess(
+        let a = common::assess_at(
             &runner,
             std::slice::from_ref(&bridge),
             &[Train::moving_force(1.0e5)],
-            &plan,
-            &progress,
-        )
-        .unwrap();
-        assert!(failures.is_empty(), "{failures:?}");
+            &[speed],
+        );
         let pts = points(&a[0], &a[0].trains[0], Check::DynamicFactor);
         verdict(&pts, (speed, speed)).unwrap()
     };

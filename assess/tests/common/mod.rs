@@ -22,3 +22,23 @@ pub fn span_file(l: f64, ei: f64, mass: f64, damping: f64, element: f64) -> Stri
          damping = {damping}\ntrack = \"ballasted\"\nline_speed = 250\nelement_length = {element}\n"
     )
 }
+
+/// The assessment of `trains` on `bridges` at `speeds` [km/h] alone (a trial, not refined),
+/// asserting that no crossing failed.
+pub fn assess_at(
+    runner: &Runner,
+    bridges: &[railbridge_assess::bridge::Bridge],
+    trains: &[railbridge_assess::train::Train],
+    speeds: &[f64],
+) -> Vec<railbridge_assess::BridgeAssessment> {
+    let plan = railbridge_assess::SpeedPlan {
+        top_speed: 0.0,
+        only: Some(speeds.to_vec()),
+        refine: false,
+    };
+    let progress = railbridge::jobs::Progress::new("test", false);
+    let (a, failures) =
+        railbridge_assess::assess(runner, bridges, trains, &plan, &progress).expect("assess");
+    assert!(failures.is_empty(), "{failures:?}");
+    a
+}
