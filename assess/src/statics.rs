@@ -128,23 +128,8 @@ impl Girder {
     /// Node deflections [m] under point loads (x [m], force [N]) on the girder; loads off the
     /// girder are ignored.
     pub fn deflection(&self, loads: &[(f64, f64)]) -> Vec<f64> {
-        let mut f = vec![0.0; self.factor.len()];
-        for &(x, p) in loads {
-            if let Some((e, xi)) = self.locate(x) {
-                let (a, b, h) = self.elements[e];
-                let n = hermite(xi, h);
-                f[2 * a] += p * n[0];
-                f[2 * a + 1] += p * n[1];
-                f[2 * b] += p * n[2];
-                f[2 * b + 1] += p * n[3];
-            }
-        }
-        // A load on a support goes into the support, not the girder.
-        for &node in &self.supports {
-            f[2 * node] = 0.0;
-        }
-        solve_band(&self.factor, &mut f);
-        (0..self.x.len()).map(|i| f[2 * i]).collect()
+        let u = self.solve(loads);
+        (0..self.x.len()).map(|i| u[2 * i]).collect()
     }
 
     /// The element holding x and the local coordinate ξ ∈ [0, 1].
@@ -168,12 +153,9 @@ impl Girder {
     /// `step` m from the left end until the last axle has left.
     pub fn span_envelope(&self, axles: &[Axle], step: f64) -> Vec<f64> {
         let mut max = vec![0.0_f64; self.spans.len()];
-        let length = axles.iter().map(|a| a.offset).fold(0.0, f64::max);
         let total: f64 = self.spans.iter().sum();
-        let positions = ((total + length) / step).ceil() as usize;
         let mut loads = Vec::with_capacity(axles.len());
-        for n in 0..=positions {
-            let front = n as f64 * step;
+        for front in self.grid_fronts(axles, step) {
             loads.clear();
             loads.extend(
                 axles
@@ -351,6 +333,8 @@ impl Girder {
     }
 
     /// Node displacements (w, θ per node) under point loads (x [m], force [N]).
+    /// Node displacements (w, θ per node) under point loads; a load on a support goes into
+    /// the support, not the girder.
     fn solve(&self, loads: &[(f64, f64)]) -> Vec<f64> {
         let mut f = vec![0.0; self.factor.len()];
         for &(x, p) in loads {
@@ -373,10 +357,16 @@ impl Girder {
     /// Every load effect of each span while the train of `axles` crosses the girder (as
     /// [`Girder::span_envelope`]).
     pub fn span_effects(&self, axles: &[Axle], step: f64) -> Vec<SpanEffects> {
+        self.effects_at(axles, self.grid_fronts(axles, step))
+    }
+
+    /// The first axle's places [m] from the left end in steps of `step` until the last axle
+    /// has left the girder.
+    fn grid_fronts(&self, axles: &[Axle], step: f64) -> impl Iterator<Item = f64> + use<> {
         let length = axles.iter().map(|a| a.offset).fold(0.0, f64::max);
         let total: f64 = self.spans.iter().sum();
         let positions = ((total + length) / step).ceil() as usize;
-        self.effects_at(axles, (0..=positions).map(|n| n as f64 * step))
+        (0..=positions).map(move |n| n as f64 * step)
     }
 
     /// [`Girder::span_effects`] at the girder's nodes only (and the middle of a span with an
@@ -387,10 +377,7 @@ impl Girder {
     /// girder meshed as the FMU's deck ([`Girder::meshed_as_fmu`]), whose envelopes read the
     /// element ends only.
     pub fn section_effects(&self, axles: &[Axle], step: f64) -> Vec<SpanEffects> {
-        let length = axles.iter().map(|a| a.offset).fold(0.0, f64::max);
-        let total: f64 = self.spans.iter().sum();
-        let grid = ((total + length) / step).ceil() as usize;
-        let mut fronts: Vec<f64> = (0..=grid).map(|n| n as f64 * step).collect();
+        let mut fronts: Vec<f64> = self.grid_fronts(axles, step).collect();
         let mids = self.midspans.iter().flatten().map(|&e| {
             let (a, b, _) = self.elements[e];
             0.5 * (self.x[a] + self.x[b])
