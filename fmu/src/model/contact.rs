@@ -16,6 +16,10 @@
 //! eliminated vehicle by vehicle. The solve is split in halves: between them the solution is
 //! read under the wheels and the correction is subtracted from the right-hand side, both on
 //! the DOFs' reach in the factor, so nothing but the solve itself runs over the whole track.
+//!
+//! On the deck integrated in its own modes (`ModalContactSolver`) the track's part of S₀⁻¹ is
+//! the deck's flexibility over a step, dense and known beforehand; the capacitance system and
+//! the vehicles' part are the same.
 
 use super::deck::ShapeVec;
 use super::dense::solve_dense;
@@ -100,13 +104,96 @@ struct InverseBlock {
     inv: Vec<f64>,
 }
 
+/// A_vv⁻¹, block by block (one block per vehicle with DOFs): the vehicle half of S₀⁻¹, the
+/// same whatever carries the wheels (the track's factor, or the deck in its modes).
+struct VehicleInverse {
+    blocks: Vec<InverseBlock>,
+    /// The block of each vehicle DOF.
+    block_of: Vec<usize>,
+}
+
+impl VehicleInverse {
+    /// Each vehicle's block as (first vehicle DOF, size, dense `size × size` row-major), in
+    /// order and contiguous from vehicle DOF 0.
+    fn new(a_vv: &[(usize, usize, Vec<f64>)]) -> Result<VehicleInverse, String> {
+        let mut blocks = Vec::with_capacity(a_vv.len());
+        let mut block_of = Vec::new();
+        for (i, (offset, size, a)) in a_vv.iter().enumerate() {
+            if *offset != block_of.len() || a.len() != size * size {
+                return Err(format!("vehicle block {i} is misplaced or misshapen"));
+            }
+            let inv = invert(a, *size).ok_or_else(|| format!("vehicle block {i} is singular"))?;
+            block_of.extend(std::iter::repeat_n(i, *size));
+            blocks.push(InverseBlock {
+                offset: *offset,
+                size: *size,
+                inv,
+            });
+        }
+        Ok(VehicleInverse { blocks, block_of })
+    }
+
+    /// The vehicle block of each coupling's suspension point (a coupling without one gets a
+    /// group of its own), or None if one point spans two vehicles.
+    fn vehicle_of(&self, couplings: &[&Coupling]) -> Option<Vec<usize>> {
+        let alone = self.blocks.len();
+        couplings
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
+                match blocks.next() {
+                    None => Some(alone + i),
+                    Some(k) => blocks.all(|j| j == k).then_some(k),
+                }
+            })
+            .collect()
+    }
+
+    /// The vehicle block of each coupling's suspension point, None if it has none or spans two.
+    fn vehicle_of_each(&self, couplings: &[&Coupling]) -> Vec<Option<usize>> {
+        (couplings.iter())
+            .map(|c| {
+                let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
+                let first = blocks.next()?;
+                blocks.all(|k| k == first).then_some(first)
+            })
+            .collect()
+    }
+
+    /// v ← A_vv⁻¹ v.
+    fn apply(&self, v: &mut [f64]) {
+        let mut tmp = Vec::new();
+        for blk in &self.blocks {
+            let b = blk.size;
+            let part = &mut v[blk.offset..blk.offset + b];
+            tmp.clear();
+            tmp.extend((0..b).map(|r| (0..b).map(|c| blk.inv[r * b + c] * part[c]).sum::<f64>()));
+            part.copy_from_slice(&tmp);
+        }
+    }
+
+    /// b_iᵀ A_vv⁻¹ b_j.
+    fn b_inv_b(&self, bi: &[(usize, f64)], bj: &[(usize, f64)]) -> f64 {
+        let mut s = 0.0;
+        for &(di, vi) in bi {
+            for &(dj, vj) in bj {
+                let (ki, kj) = (self.block_of[di], self.block_of[dj]);
+                if ki == kj {
+                    let blk = &self.blocks[ki];
+                    let b = blk.size;
+                    s += vi * vj * blk.inv[(di - blk.offset) * b + dj - blk.offset];
+                }
+            }
+        }
+        s
+    }
+}
+
 pub struct ContactSolver {
     a_tt: Cholesky,
     n_t: usize,
-    /// A_vv⁻¹, block by block (one block per vehicle with DOFs).
-    a_vv_inv: Vec<InverseBlock>,
-    /// The block of each vehicle DOF.
-    block_of: Vec<usize>,
+    vehicles: VehicleInverse,
     /// The DOFs under the wheels at the last step and their reach (they change only when a
     /// wheel enters a new element).
     reach: Reach,
@@ -126,25 +213,12 @@ impl ContactSolver {
     /// dense `size × size` row-major), in order and contiguous from vehicle DOF 0.
     pub fn new(a_tt: &Csr, a_vv: &[(usize, usize, Vec<f64>)]) -> Result<ContactSolver, String> {
         let a_tt_factor = Cholesky::new(a_tt)?;
-        let mut blocks = Vec::with_capacity(a_vv.len());
-        let mut block_of = Vec::new();
-        for (i, (offset, size, a)) in a_vv.iter().enumerate() {
-            if *offset != block_of.len() || a.len() != size * size {
-                return Err(format!("vehicle block {i} is misplaced or misshapen"));
-            }
-            let inv = invert(a, *size).ok_or_else(|| format!("vehicle block {i} is singular"))?;
-            block_of.extend(std::iter::repeat_n(i, *size));
-            blocks.push(InverseBlock {
-                offset: *offset,
-                size: *size,
-                inv,
-            });
-        }
+        let vehicles = VehicleInverse::new(a_vv)?;
         let n_t = a_tt.n;
         // One vehicle keeps the dot products of paths, the cheaper way for four axles (and
         // the one whose sums the single car's results have always had); a train needs the
         // entries of many more pairs, which columns give at a fraction of the cost.
-        let entries = if blocks.len() > 1 {
+        let entries = if vehicles.blocks.len() > 1 {
             Entries::Columns {
                 columns: HashMap::new(),
                 window: 0,
@@ -155,8 +229,7 @@ impl ContactSolver {
         Ok(ContactSolver {
             a_tt: a_tt_factor,
             n_t,
-            a_vv_inv: blocks,
-            block_of,
+            vehicles,
             reach: Reach::default(),
             entries,
             tick: 0,
@@ -262,7 +335,7 @@ impl ContactSolver {
     /// Solves (S₀ + Σ W D Wᵀ) x = r in place; `r` holds track DOFs first, then vehicle DOFs.
     pub fn solve(&mut self, couplings: &[Coupling], r: &mut [f64]) -> Result<(), String> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.apply_a_vv_inv(rv);
+        self.vehicles.apply(rv);
         let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
         if active.is_empty() {
             self.a_tt.solve_in_place(rt);
@@ -276,91 +349,32 @@ impl ContactSolver {
         under_wheels.sort_unstable();
         under_wheels.dedup();
         self.move_to(&under_wheels);
+        // Every DOF of these couplings is in `dofs`: it was built from them above.
         let dofs = self.reach.dofs();
-        let len = dofs.len();
-        // Every DOF of these couplings is in `dofs`: it was built from them above. r1 and r2
-        // are on n's DOFs, so one table of positions per coupling serves all three.
-        let index = |d: usize| dofs.binary_search(&d).unwrap_or_else(|_| unreachable!());
-        let at: Vec<[usize; 4]> = active
-            .iter()
-            .map(|c| {
-                let mut i = [0; 4];
-                for (k, (d, _)) in c.n.entries().enumerate() {
-                    i[k] = index(d);
-                }
-                i
-            })
-            .collect();
+        let at = positions(&active, dofs);
         // y = A_tt⁻¹ r_t, read only under the wheels for now.
         self.a_tt.start_solve(rt);
         let mut y_at = vec![0.0; dofs.len()];
         self.a_tt.solution_at(&self.reach, &mut y_at);
-        let dot_at = |v: &ShapeVec, i: &[usize; 4]| -> f64 {
-            (0..v.len).map(|k| v.val[k] * y_at[i[k]]).sum()
-        };
-        let h = active.len();
-        let dim = 2 * h;
-        // (A_tt⁻¹ v)ᵀ N for two shape vectors on the DOFs under the wheels.
-        let gram = &self.gram;
-        let entry = |u: &ShapeVec, iu: &[usize; 4], v: &ShapeVec, iv: &[usize; 4]| -> f64 {
-            (0..u.len)
-                .map(|a| {
-                    let row = &gram[iu[a] * len..];
-                    u.val[a] * (0..v.len).map(|b| v.val[b] * row[iv[b]]).sum::<f64>()
-                })
-                .sum()
-        };
-        // Capacitance I + Rᵀ S₀⁻¹ L; S₀ is block diagonal, so a column [N_k; 0] meets only the
-        // track parts of R and [0; b_k] only the vehicle parts.
-        let mut lhs = vec![0.0; dim * dim];
-        for (k, ck) in active.iter().enumerate() {
-            for (i, ci) in active.iter().enumerate() {
-                let (ii, ik) = (&at[i], &at[k]);
-                let (t1, t2) = (entry(&ci.r1, ii, &ck.n, ik), entry(&ci.r2, ii, &ck.n, ik));
-                let bb = self.b_a_vv_inv_b(&ci.b, &ck.b);
-                lhs[(2 * i) * dim + 2 * k] = t1;
-                lhs[(2 * i + 1) * dim + 2 * k] = t2;
-                lhs[(2 * i) * dim + 2 * k + 1] = ci.r1_b * bb;
-                lhs[(2 * i + 1) * dim + 2 * k + 1] = ci.r2_b * bb;
-            }
-        }
-        for i in 0..dim {
-            lhs[i * dim + i] += 1.0;
-        }
-        // Rᵀ y
-        let mut rhs = vec![0.0; dim];
-        for (i, c) in active.iter().enumerate() {
-            let by: f64 = c.b.iter().map(|&(d, v)| v * rv[d]).sum();
-            rhs[2 * i] = dot_at(&c.r1, &at[i]) + c.r1_b * by;
-            rhs[2 * i + 1] = dot_at(&c.r2, &at[i]) + c.r2_b * by;
-        }
         // With several vehicles the vehicle unknowns are eliminated vehicle by vehicle first
         // (an h × h dense system instead of 2h × 2h); one vehicle keeps the plain
         // elimination, and its results their bits.
-        let by_vehicle = match &self.entries {
-            Entries::Columns { .. } => self.vehicle_of(&active),
-            Entries::Paths(_) => None,
-        };
-        let z = match by_vehicle {
-            Some(vehicle) => solve_by_vehicle(&lhs, &rhs, &vehicle),
-            None => solve_dense(&mut lhs, &mut rhs, dim),
-        }
-        .ok_or("singular contact system")?;
+        let by_vehicle = matches!(self.entries, Entries::Columns { .. });
+        let z = capacitance_solve(
+            &active,
+            &at,
+            &self.gram,
+            &y_at,
+            rv,
+            &self.vehicles,
+            by_vehicle,
+        )?;
         // x = y − S₀⁻¹ W z: on the track, A_tt⁻¹ (r_t − Σ N_k z_k), the sum being nonzero only
         // under the wheels, so it is subtracted on the reach before the back pass.
-        let mut q = vec![0.0; dofs.len()];
-        let mut wv = vec![0.0; rv.len()];
-        for (i, c) in active.iter().enumerate() {
-            for (k, (_, v)) in c.n.entries().enumerate() {
-                q[at[i][k]] += z[2 * i] * v;
-            }
-            for &(d, v) in &c.b {
-                wv[d] += z[2 * i + 1] * v;
-            }
-        }
+        let (q, mut wv) = loads(&active, &at, &z, dofs.len(), rv.len());
         self.a_tt.subtract_forward(&self.reach, &q);
         self.a_tt.finish_solve(rt);
-        self.apply_a_vv_inv(&mut wv);
+        self.vehicles.apply(&mut wv);
         for (x, w) in rv.iter_mut().zip(&wv) {
             *x -= w;
         }
@@ -381,7 +395,7 @@ impl ContactSolver {
         r: &mut [f64],
     ) -> Result<(), NotConverged> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.apply_a_vv_inv(rv);
+        self.vehicles.apply(rv);
         let h = gaps.len();
         let mut under_wheels: Vec<usize> = gaps
             .iter()
@@ -419,8 +433,10 @@ impl ContactSolver {
             let ny: f64 = gi.n.entries().map(|(d, c)| c * y_at[index(d)]).sum();
             free[i] = rv[gi.wheel] - ny - gi.r;
             for (k, gk) in gaps.iter().enumerate() {
-                compliance[i * h + k] =
-                    entry(&gi.n, &gk.n) + self.b_a_vv_inv_b(&[(gi.wheel, 1.0)], &[(gk.wheel, 1.0)]);
+                compliance[i * h + k] = entry(&gi.n, &gk.n)
+                    + self
+                        .vehicles
+                        .b_inv_b(&[(gi.wheel, 1.0)], &[(gk.wheel, 1.0)]);
             }
         }
         solve_compressions(law, &compliance, &free, delta)?;
@@ -438,55 +454,235 @@ impl ContactSolver {
             self.a_tt.subtract_forward(&self.reach, &q);
             self.a_tt.finish_solve(rt);
         }
-        self.apply_a_vv_inv(&mut wv);
+        self.vehicles.apply(&mut wv);
         for (x, w) in rv.iter_mut().zip(&wv) {
             *x -= w;
         }
         Ok(())
     }
+}
 
-    /// The vehicle block of each coupling's suspension point (a coupling without one gets a
-    /// group of its own), or None if one point spans two vehicles.
-    fn vehicle_of(&self, couplings: &[&Coupling]) -> Option<Vec<usize>> {
-        let alone = self.a_vv_inv.len();
-        couplings
-            .iter()
-            .enumerate()
-            .map(|(i, c)| {
-                let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
-                match blocks.next() {
-                    None => Some(alone + i),
-                    Some(k) => blocks.all(|j| j == k).then_some(k),
-                }
-            })
-            .collect()
-    }
+/// The same coupling on the deck in its own modes (`ModalDeck`, vehicles on the rigid
+/// contact). The track's part of S₀⁻¹ is then the deck's flexibility over one step,
+/// F = K⁻¹ + Φ (D⁻¹ − Ω⁻²) Φᵀ with D = Ω² + a0 I + a1 diag(2ξ_i ω_i) (what the modal step
+/// makes of a load: its kept modes' Newmark response and the static part of the rest), dense
+/// and fixed for the step length; and the deck's free response x₀ (the modes' known part)
+/// takes the place of the solve of the known right-hand side. The solve returns the load on
+/// the deck at the step's end, from which the modal step finds the deck's motion.
+pub struct ModalContactSolver {
+    vehicles: VehicleInverse,
+    n_t: usize,
+    /// F, `n_t × n_t`, row-major.
+    flexibility: Vec<f64>,
+}
 
-    fn apply_a_vv_inv(&self, v: &mut [f64]) {
-        let mut tmp = Vec::new();
-        for blk in &self.a_vv_inv {
-            let b = blk.size;
-            let part = &mut v[blk.offset..blk.offset + b];
-            tmp.clear();
-            tmp.extend((0..b).map(|r| (0..b).map(|c| blk.inv[r * b + c] * part[c]).sum::<f64>()));
-            part.copy_from_slice(&tmp);
+impl ModalContactSolver {
+    /// `flexibility`: F of the step length; `a_vv` as for [`ContactSolver::new`].
+    pub fn new(
+        flexibility: Vec<f64>,
+        n_t: usize,
+        a_vv: &[(usize, usize, Vec<f64>)],
+    ) -> Result<ModalContactSolver, String> {
+        if flexibility.len() != n_t * n_t {
+            return Err(format!(
+                "a deck flexibility of {} values for {n_t} DOFs",
+                flexibility.len()
+            ));
         }
+        Ok(ModalContactSolver {
+            vehicles: VehicleInverse::new(a_vv)?,
+            n_t,
+            flexibility,
+        })
     }
 
-    fn b_a_vv_inv_b(&self, bi: &[(usize, f64)], bj: &[(usize, f64)]) -> f64 {
-        let mut s = 0.0;
-        for &(di, vi) in bi {
-            for &(dj, vj) in bj {
-                let (ki, kj) = (self.block_of[di], self.block_of[dj]);
-                if ki == kj {
-                    let blk = &self.a_vv_inv[ki];
-                    let b = blk.size;
-                    s += vi * vj * blk.inv[(di - blk.offset) * b + dj - blk.offset];
-                }
+    /// `r`: the step's known loads, the deck's first (nonzero only under the axles of
+    /// `couplings`, one per axle), then the vehicles'. `free(dofs)`: the deck's free response
+    /// x₀ at those DOFs (sorted). Returns in `r` the load on the deck at the step's end (the
+    /// known loads less the couplings' forces) and the vehicles' new displacements.
+    pub fn solve(
+        &self,
+        couplings: &[Coupling],
+        free: impl FnOnce(&[usize]) -> Vec<f64>,
+        r: &mut [f64],
+    ) -> Result<(), String> {
+        let (rt, rv) = r.split_at_mut(self.n_t);
+        self.vehicles.apply(rv);
+        let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
+        if active.is_empty() {
+            return Ok(());
+        }
+        let mut dofs: Vec<usize> = (couplings.iter())
+            .flat_map(|c| c.n.entries().map(|(d, _)| d))
+            .collect();
+        dofs.sort_unstable();
+        dofs.dedup();
+        let len = dofs.len();
+        let n = self.n_t;
+        let mut gram = vec![0.0; len * len];
+        for (a, &d) in dofs.iter().enumerate() {
+            let row = &self.flexibility[d * n..(d + 1) * n];
+            for (g, &e) in gram[a * len..(a + 1) * len].iter_mut().zip(&dofs) {
+                *g = row[e];
             }
         }
-        s
+        // y = x₀ + F r_t under the wheels (r_t is zero elsewhere).
+        let mut y_at = free(&dofs);
+        if y_at.len() != len {
+            return Err(format!("{} free responses for {len} DOFs", y_at.len()));
+        }
+        for (a, y) in y_at.iter_mut().enumerate() {
+            let row = &gram[a * len..(a + 1) * len];
+            *y += row.iter().zip(&dofs).map(|(g, &e)| g * rt[e]).sum::<f64>();
+        }
+        let at = positions(&active, &dofs);
+        let by_vehicle = self.vehicles.blocks.len() > 1;
+        let z = capacitance_solve(&active, &at, &gram, &y_at, rv, &self.vehicles, by_vehicle)?;
+        let (q, mut wv) = loads(&active, &at, &z, len, rv.len());
+        for (&d, q) in dofs.iter().zip(&q) {
+            rt[d] -= q;
+        }
+        self.vehicles.apply(&mut wv);
+        for (x, w) in rv.iter_mut().zip(&wv) {
+            *x -= w;
+        }
+        Ok(())
     }
+}
+
+/// Where each DOF of each coupling's shape vector stands in `dofs` (sorted; it holds them all).
+/// r1 and r2 are on n's DOFs, so one table of positions per coupling serves all three.
+fn positions(active: &[&Coupling], dofs: &[usize]) -> Vec<[usize; 4]> {
+    let index = |d: usize| dofs.binary_search(&d).unwrap_or_else(|_| unreachable!());
+    active
+        .iter()
+        .map(|c| {
+            let mut i = [0; 4];
+            for (k, (d, _)) in c.n.entries().enumerate() {
+                i[k] = index(d);
+            }
+            i
+        })
+        .collect()
+}
+
+/// z = (I + Rᵀ S₀⁻¹ L)⁻¹ Rᵀ y, the capacitance system of the couplings `active` (2 unknowns
+/// per axle: 2i on the track side, 2i + 1 on the vehicle side). `gram` holds the entries of
+/// the track's S₀⁻¹ between the DOFs under the wheels (`y_at.len()` squared, row-major), `at`
+/// each coupling's positions among them, `y_at` and `yv` the track part of y there and its
+/// vehicle part. `by_vehicle`: eliminate the vehicle unknowns vehicle by vehicle.
+fn capacitance_solve(
+    active: &[&Coupling],
+    at: &[[usize; 4]],
+    gram: &[f64],
+    y_at: &[f64],
+    yv: &[f64],
+    vehicles: &VehicleInverse,
+    by_vehicle: bool,
+) -> Result<Vec<f64>, String> {
+    let len = y_at.len();
+    let dot_at =
+        |v: &ShapeVec, i: &[usize; 4]| -> f64 { (0..v.len).map(|k| v.val[k] * y_at[i[k]]).sum() };
+    let h = active.len();
+    let dim = 2 * h;
+    // (S₀⁻¹ N_k) at every DOF under the wheels, column k of `sn` (each the same sum, in the
+    // same order, that a pair's entry would take), then uᵀ S₀⁻¹ N_k for a shape vector u.
+    // `gram` is symmetric to the bit, so column iv[b] is row iv[b]: each sum is built along
+    // contiguous rows, term by term in the order of a plain `sum` (which starts at −0.0).
+    let mut sn = vec![-0.0; len * h];
+    for (k, ck) in active.iter().enumerate() {
+        let (v, iv) = (&ck.n, &at[k]);
+        let col = &mut sn[k * len..(k + 1) * len];
+        for b in 0..v.len {
+            let row = &gram[iv[b] * len..(iv[b] + 1) * len];
+            for (s, g) in col.iter_mut().zip(row) {
+                *s += v.val[b] * g;
+            }
+        }
+    }
+    // The same by rows: row a holds (S₀⁻¹ N_k)_a for every k, so that one coupling's entries
+    // with every k are a few contiguous multiply-adds.
+    let mut sn_rows = vec![0.0; len * h];
+    for (k, col) in sn.chunks_exact(len.max(1)).enumerate() {
+        for (a, &v) in col.iter().enumerate() {
+            sn_rows[a * h + k] = v;
+        }
+    }
+    // uᵀ S₀⁻¹ N_k for every k into `out`, each summed over u's DOFs in order from −0.0 (as a
+    // plain `sum` would).
+    let entries = |u: &ShapeVec, iu: &[usize; 4], out: &mut [f64]| {
+        out.fill(-0.0);
+        for a in 0..u.len {
+            let row = &sn_rows[iu[a] * h..(iu[a] + 1) * h];
+            for (o, s) in out.iter_mut().zip(row) {
+                *o += u.val[a] * s;
+            }
+        }
+    };
+    // Capacitance I + Rᵀ S₀⁻¹ L; S₀ is block diagonal, so a column [N_k; 0] meets only the
+    // track parts of R and [0; b_k] only the vehicle parts.
+    let mut lhs = vec![0.0; dim * dim];
+    // Suspension points on two different vehicles meet nowhere in A_vv⁻¹ (b_inv_b is 0 for
+    // them), which a train's many pairs need not look up.
+    let vehicle = vehicles.vehicle_of_each(active);
+    let (mut t1, mut t2) = (vec![0.0; h], vec![0.0; h]);
+    for (i, ci) in active.iter().enumerate() {
+        entries(&ci.r1, &at[i], &mut t1);
+        entries(&ci.r2, &at[i], &mut t2);
+        let (row1, row2) = lhs[2 * i * dim..(2 * i + 2) * dim].split_at_mut(dim);
+        for (k, ck) in active.iter().enumerate() {
+            let bb = match (vehicle[i], vehicle[k]) {
+                (Some(a), Some(b)) if a != b => 0.0,
+                _ => vehicles.b_inv_b(&ci.b, &ck.b),
+            };
+            row1[2 * k] = t1[k];
+            row2[2 * k] = t2[k];
+            row1[2 * k + 1] = ci.r1_b * bb;
+            row2[2 * k + 1] = ci.r2_b * bb;
+        }
+    }
+    for i in 0..dim {
+        lhs[i * dim + i] += 1.0;
+    }
+    // Rᵀ y
+    let mut rhs = vec![0.0; dim];
+    for (i, c) in active.iter().enumerate() {
+        let by: f64 = c.b.iter().map(|&(d, v)| v * yv[d]).sum();
+        rhs[2 * i] = dot_at(&c.r1, &at[i]) + c.r1_b * by;
+        rhs[2 * i + 1] = dot_at(&c.r2, &at[i]) + c.r2_b * by;
+    }
+    let by_vehicle = if by_vehicle {
+        vehicles.vehicle_of(active)
+    } else {
+        None
+    };
+    match by_vehicle {
+        Some(vehicle) => solve_by_vehicle(&lhs, &rhs, &vehicle),
+        None => solve_dense(&mut lhs, &mut rhs, dim),
+    }
+    .ok_or_else(|| "singular contact system".to_string())
+}
+
+/// W z of the capacitance solution `z`: Σ N_k z_2k on the DOFs under the wheels (at their
+/// positions `at`, `len` of them) and Σ b_k z_2k+1 on the `nv` vehicle DOFs.
+fn loads(
+    active: &[&Coupling],
+    at: &[[usize; 4]],
+    z: &[f64],
+    len: usize,
+    nv: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut q = vec![0.0; len];
+    let mut wv = vec![0.0; nv];
+    for (i, c) in active.iter().enumerate() {
+        for (k, (_, v)) in c.n.entries().enumerate() {
+            q[at[i][k]] += z[2 * i] * v;
+        }
+        for &(d, v) in &c.b {
+            wv[d] += z[2 * i + 1] * v;
+        }
+    }
+    (q, wv)
 }
 
 /// Keeps the more recently used half of a cache whose values carry the tick of their last use.
@@ -577,7 +773,8 @@ mod tests {
     use crate::model::sparse::Assembly;
 
     /// The low-rank solve equals a direct solve of the full matrix (assembled here densely),
-    /// with the vehicle DOFs as one vehicle (paths) or two (columns).
+    /// with the vehicle DOFs as one vehicle (paths) or two (columns); so does the modal
+    /// solver's, given the track's inverse as the flexibility.
     #[test]
     fn woodbury_solve_equals_direct_solve() {
         let one = [(0, 2, vec![3.0, 0.5, 0.5, 2.0])];
@@ -692,8 +889,44 @@ mod tests {
                 }
             }
         }
-        let r: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        // The known loads on the track only under the couplings (as a step's are), so that
+        // the modal solver below, which reads them there, solves the same system.
+        let under: Vec<usize> = (couplings.iter())
+            .flat_map(|c| c.n.entries().map(|(d, _)| d))
+            .collect();
+        let r: Vec<f64> = (0..n)
+            .map(|i| {
+                let on = i >= n_t || under.contains(&i);
+                if on { (i as f64 * 0.7).cos() } else { 0.0 }
+            })
+            .collect();
         let expected = solve_dense(&mut full.clone(), &mut r.clone(), n).unwrap();
+        // The modal solver with the track's flexibility F = A_tt⁻¹ and no free response
+        // returns the track's load f, whose displacement F f is the direct solution's.
+        let mut dense_a = vec![0.0; n_t * n_t];
+        for i in 0..n_t {
+            for (j, v) in csr.row(i) {
+                dense_a[i * n_t + j] = v;
+            }
+        }
+        let flexibility = invert(&dense_a, n_t).unwrap();
+        let modal = ModalContactSolver::new(flexibility.clone(), n_t, blocks).unwrap();
+        let mut f = r.clone();
+        modal
+            .solve(&couplings, |dofs| vec![0.0; dofs.len()], &mut f)
+            .unwrap();
+        for i in 0..n {
+            let got = if i < n_t {
+                (0..n_t).map(|j| flexibility[i * n_t + j] * f[j]).sum()
+            } else {
+                f[i]
+            };
+            assert!(
+                (got - expected[i]).abs() < 1e-12,
+                "modal {i}: {got} vs {}",
+                expected[i]
+            );
+        }
         let mut solver = ContactSolver::new(&csr, blocks).unwrap();
         assert_eq!(
             matches!(solver.entries, Entries::Columns { .. }),

@@ -17,8 +17,12 @@ pub fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
         for i in k + 1..n {
             let f = a[i * n + k] / a[k * n + k];
             if f != 0.0 {
-                for c in k..n {
-                    a[i * n + c] -= f * a[k * n + c];
+                // Row i less f × row k, on slices (the same operations, without a bounds
+                // check each: the loop runs in vector registers).
+                let (top, bottom) = a.split_at_mut(i * n);
+                let pivot = &top[k * n + k..k * n + n];
+                for (x, p) in bottom[k..n].iter_mut().zip(pivot) {
+                    *x -= f * p;
                 }
                 b[i] -= f * b[k];
             }

@@ -1,8 +1,10 @@
 //! The deck integrated in its own modes (issue 17), as modal moving-load tools do: used where
 //! the modal damping's dense matrix would otherwise make every step cost O(n_d²), namely on
-//! the direct track with a train of moving loads only (no vehicle DOFs, no wheelset masses),
-//! the assessment's runs. Owns the kept modes, their Newmark step and the way back to the
-//! deck's DOFs. docs/model.md, "The deck in its own modes", says what it keeps and costs.
+//! the direct track, the assessment's runs: with moving loads, and with vehicles on the rigid
+//! contact (their couplings solved against the deck's flexibility over a step, which this
+//! module gives, by `ModalContactSolver`). Owns the kept modes, their Newmark step and the
+//! way back to the deck's DOFs. docs/model.md, "The deck in its own modes", says what it
+//! keeps and costs.
 
 use super::deck::DeckModes;
 use super::newmark::Newmark;
@@ -12,6 +14,10 @@ use super::sparse::{Assembly, Cholesky};
 /// those up to twice it ξ_b ω/ω_max ∈ (ξ_b, 2ξ_b] as in the nodal formulation; above, the
 /// modes respond quasi-statically (their static part is kept exactly, see `ModalDeck::step`).
 pub const KEPT_MODES_FACTOR: f64 = 2.0;
+
+/// Decks of more DOFs than this carry vehicles in the nodal formulation: the modal one keeps
+/// the deck's flexibility over a step dense (n² values per step length, 18 MB at this size).
+pub const VEHICLES_MAX_DOFS: usize = 1500;
 
 /// The deck's kept modes and what a step needs of them.
 pub struct ModalDeck {
@@ -31,6 +37,10 @@ pub struct ModalDeck {
     products: Products,
     /// Scratch of the modes' size: the modal loads, then the static correction's weights.
     p: Vec<f64>,
+    /// Φ row by row (every kept mode at DOF i at `rows[i r .. (i + 1) r]`) and K⁻¹ dense,
+    /// row-major: what carrying vehicles needs (`carry_vehicles`); empty for moving loads.
+    rows: Vec<f64>,
+    inverse_stiffness: Vec<f64>,
 }
 
 /// The modal state: q, q̇, q̈ of the kept modes, one after the other (3r values).
@@ -81,7 +91,92 @@ impl ModalDeck {
             stiffness: Cholesky::new(&stiffness.to_csr())?,
             products: Products::detect(),
             p: vec![0.0; r],
+            rows: Vec::new(),
+            inverse_stiffness: Vec::new(),
         })
+    }
+
+    /// Makes the deck ready to carry vehicles (`flexibility`, `free_response`): Φ by rows and
+    /// K⁻¹, n solves with the stiffness' factor, symmetric to the last bit.
+    pub fn carry_vehicles(&mut self) {
+        let (n, r) = (self.n, self.r);
+        self.rows = (0..n * r).map(|k| self.phi[(k % r) * n + k / r]).collect();
+        let mut inverse = vec![0.0; n * n];
+        let mut e = vec![0.0; n];
+        for i in 0..n {
+            e.fill(0.0);
+            e[i] = 1.0;
+            self.stiffness.solve_in_place(&mut e);
+            inverse[i * n..(i + 1) * n].copy_from_slice(&e);
+        }
+        for i in 0..n {
+            for j in 0..i {
+                let v = 0.5 * (inverse[i * n + j] + inverse[j * n + i]);
+                inverse[i * n + j] = v;
+                inverse[j * n + i] = v;
+            }
+        }
+        self.inverse_stiffness = inverse;
+    }
+
+    /// Whether `carry_vehicles` made it ready for vehicles.
+    pub fn carries_vehicles(&self) -> bool {
+        !self.inverse_stiffness.is_empty()
+    }
+
+    /// Mode j's effective stiffness over a step, ω² + a0 + a1 · 2ξω: what `step` divides by.
+    fn step_stiffness(&self, nm: &Newmark, j: usize) -> f64 {
+        self.omega2[j] + nm.a0 + nm.a1 * self.damping[j]
+    }
+
+    /// The deck's flexibility over a step, F = K⁻¹ + Φ (D⁻¹ − Ω⁻²) Φᵀ (D the modes'
+    /// `step_stiffness`): the displacements `step` gives at the step's end per unit load
+    /// then, the modes' known part apart. Dense, row-major, symmetric to the last bit; needs
+    /// `carry_vehicles`.
+    pub fn flexibility(&self, nm: &Newmark) -> Vec<f64> {
+        let (n, r) = (self.n, self.r);
+        let g: Vec<f64> = (0..r)
+            .map(|j| 1.0 / self.step_stiffness(nm, j) - 1.0 / self.omega2[j])
+            .collect();
+        let mut f = self.inverse_stiffness.clone();
+        let mut t = vec![0.0; r];
+        for i in 0..n {
+            let row_i = &self.rows[i * r..(i + 1) * r];
+            for ((t, p), g) in t.iter_mut().zip(row_i).zip(&g) {
+                *t = p * g;
+            }
+            for e in i..n {
+                let row_e = &self.rows[e * r..(e + 1) * r];
+                let s: f64 = t.iter().zip(row_e).map(|(a, b)| a * b).sum();
+                f[i * n + e] += s;
+                if e != i {
+                    f[e * n + i] += s;
+                }
+            }
+        }
+        f
+    }
+
+    /// The deck's displacement at `dofs` at the step's end if no load acted then, the kept
+    /// modes' known part x₀ = Φ D⁻¹ (y_m + 2ξω y_c) of the modal state `state` (`step` adds
+    /// the load's part, F f). Needs `carry_vehicles`.
+    pub fn free_response(&self, nm: &Newmark, state: &[f64], dofs: &[usize]) -> Vec<f64> {
+        let r = self.r;
+        let (q, rest) = state.split_at(r);
+        let (qd, qdd) = rest.split_at(r);
+        let w: Vec<f64> = (0..r)
+            .map(|j| {
+                let ym = nm.a0 * q[j] + nm.a2 * qd[j] + nm.a3 * qdd[j];
+                let yc = nm.a1 * q[j] + nm.a4 * qd[j] + nm.a5 * qdd[j];
+                (ym + self.damping[j] * yc) / self.step_stiffness(nm, j)
+            })
+            .collect();
+        dofs.iter()
+            .map(|&d| {
+                let row = &self.rows[d * r..(d + 1) * r];
+                row.iter().zip(&w).map(|(p, w)| p * w).sum()
+            })
+            .collect()
     }
 
     pub fn modes(&self) -> usize {
@@ -118,7 +213,9 @@ impl ModalDeck {
 
     /// One Newmark step of every kept mode under the deck loads `f` at the step's end, then
     /// the deck's DOFs: x = Φ q + (K⁻¹ f − Φ Ω⁻² Φᵀ f) (the modes left out, statically) and
-    /// a = Φ q̈; v only on request (`velocities`). `work` is scratch of the deck's size.
+    /// a = Φ q̈; v = Φ q̇ where asked (vehicles' dampers read it), else on request
+    /// (`velocities`). `work` is scratch of the deck's size.
+    #[allow(clippy::too_many_arguments)]
     pub fn step(
         &mut self,
         nm: &Newmark,
@@ -126,6 +223,7 @@ impl ModalDeck {
         state: &mut [f64],
         x: &mut [f64],
         a: &mut [f64],
+        v: Option<&mut [f64]>,
         work: &mut Vec<f64>,
     ) {
         let r = self.r;
@@ -145,13 +243,21 @@ impl ModalDeck {
             // The weight of φ_j in x: q minus the static response the correction adds back.
             p[j] = q_new - p[j] / self.omega2[j];
         }
-        // x and a in one pass over Φ (it is read once a step, not twice).
-        self.products.expand(
-            &self.phi,
-            self.n,
-            [&self.p[..], &qdd[..]],
-            [&mut *x, &mut *a],
-        );
+        // x and a (and v) in one pass over Φ (it is read once a step, not twice).
+        match v {
+            None => self.products.expand(
+                &self.phi,
+                self.n,
+                [&self.p[..], &qdd[..]],
+                [&mut *x, &mut *a],
+            ),
+            Some(v) => self.products.expand(
+                &self.phi,
+                self.n,
+                [&self.p[..], &qdd[..], &qd[..]],
+                [&mut *x, &mut *a, v],
+            ),
+        }
         work.clear();
         work.extend_from_slice(&f[..self.n]);
         self.stiffness.solve_in_place(work);

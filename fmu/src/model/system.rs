@@ -6,11 +6,11 @@
 //! Everything in SI; displacements, accelerations and forces positive downward.
 
 use super::beam;
-use super::contact::{ContactSolver, Coupling, Gap};
+use super::contact::{ContactSolver, Coupling, Gap, ModalContactSolver};
 use super::deck::{Deck, ShapeVec};
 use super::hertz::{HertzLaw, with_wheels};
 use super::irregularity::{Dip, Irregularity, Profile};
-use super::modal_deck::{ModalDamping, ModalDeck};
+use super::modal_deck::{ModalDamping, ModalDeck, VEHICLES_MAX_DOFS};
 use super::newmark::Newmark;
 use super::parameters::{ParameterError, Parameters};
 use super::sparse::{Assembly, CsrPair};
@@ -425,12 +425,22 @@ struct StepSolver {
     solver: ContactSolver,
 }
 
+/// The same for vehicles on the deck in its modes: the deck's flexibility over a step and the
+/// vehicles' blocks, for one step length.
+struct ModalStepSolver {
+    key: u64,
+    newmark: Newmark,
+    solver: ModalContactSolver,
+}
+
 pub struct System {
     model: Model,
     state: State,
     solvers: Vec<StepSolver>,
     /// The deck in its own modes, where that is exact enough and cheaper (`ModalDeck`).
     modal_deck: Option<ModalDeck>,
+    /// Its step solvers when vehicles ride on it.
+    modal_solvers: Vec<ModalStepSolver>,
     scratch: Scratch,
     events: Vec<ContactEvent>,
 }
@@ -443,6 +453,8 @@ struct Scratch {
     uw: Vec<[f64; 2]>,
     rhs: Vec<f64>,
     contacts: Vec<Contact>,
+    /// The modal step's scratch of the deck's size.
+    work: Vec<f64>,
 }
 
 impl Model {
@@ -666,15 +678,24 @@ impl Model {
         uw: &mut Vec<[f64; 2]>,
         y: &mut [f64],
     ) {
-        let (ut, uv) = u.split_at(self.n_t);
-        let (wt, wv) = w.split_at(self.n_t);
-        let (yt, yv) = y.split_at_mut(self.n_t);
+        let (ut, wt) = (&u[..self.n_t], &w[..self.n_t]);
+        let yt = &mut y[..self.n_t];
         uw.clear();
         uw.extend(ut.iter().zip(wt).map(|(&u, &w)| [u, w]));
         self.mc_t.mul_add(uw, yt);
         if let Some(md) = &self.modal_damping {
             md.mul_add(wt, yt);
         }
+        self.vehicles_mul_add(contacts, u, w, y);
+    }
+
+    /// y += M u + C w of the vehicles' dense blocks and the moving wheel terms: all of
+    /// `mass_damping_mul_add` but the track/deck's own M and C (which the deck in its modes
+    /// applies in modal terms).
+    fn vehicles_mul_add(&self, contacts: &[Contact], u: &[f64], w: &[f64], y: &mut [f64]) {
+        let (ut, uv) = u.split_at(self.n_t);
+        let (wt, wv) = w.split_at(self.n_t);
+        let (yt, yv) = y.split_at_mut(self.n_t);
         for blk in &self.train.blocks {
             let (b, o, m, c) = (blk.size, blk.offset, &blk.m, &blk.c);
             for r in 0..b {
@@ -760,9 +781,10 @@ impl System {
         let train = Train::from_spec(&spec);
         // The deck in its own modes (`ModalDeck`) needs no nodal damping matrix: its dense C
         // would cost more to build than the whole crossing.
+        let loads_only = moving_loads_only(track.as_ref(), &train, p.contact_model);
         let in_modes = modal_deck_allowed
             && p.damping_model == DampingModel::Modal
-            && moving_loads_only(track.as_ref(), &train, p.contact_model);
+            && (loads_only || vehicles_on_modes(track.as_ref(), &deck, p.contact_model));
         match p.damping_model {
             DampingModel::Rayleigh => {
                 let (w1, w2) = (omega[0], *omega.get(1).unwrap_or(&omega[0]));
@@ -885,10 +907,21 @@ impl System {
         };
         let mut modal_deck = None;
         if let Some(modes) = deck_modes.filter(|_| in_modes) {
-            let md =
+            let mut md =
                 ModalDeck::new(&modes, p.xi_b, p.damping_f_max, &model.k_t).map_err(numerical)?;
             let mut f = vec![0.0; n];
-            model.forces(&contacts, false, &mut f);
+            if loads_only {
+                model.forces(&contacts, false, &mut f);
+            } else {
+                // The deck's load in the static equilibrium found above, K x: the loads and
+                // what the suspensions pass on (so that the modes and the static part of the
+                // rest give back that x).
+                model
+                    .k_t
+                    .to_csr()
+                    .mul_add(&state.x[..model.n_t], &mut f[..model.n_t]);
+                md.carry_vehicles();
+            }
             state.modal = md.statics(&f);
             modal_deck = Some(md);
         }
@@ -900,11 +933,13 @@ impl System {
                 uw: Vec::with_capacity(n),
                 rhs: vec![0.0; n],
                 contacts: Vec::new(),
+                work: Vec::new(),
             },
             model,
             state,
             solvers: Vec::new(),
             modal_deck,
+            modal_solvers: Vec::new(),
             events: Vec::new(),
         })
     }
@@ -1006,6 +1041,26 @@ impl System {
         let dt = self.model.params.dt;
         let steps = newmark_steps(remaining, dt);
         let h = canonical_step(remaining / steps, dt);
+        if (self.modal_deck.as_ref()).is_some_and(ModalDeck::carries_vehicles) {
+            let solver = self.modal_solver_for(h)?;
+            let (Some(md), Some(solver)) = (&mut self.modal_deck, self.modal_solvers.get(solver))
+            else {
+                unreachable!("a modal deck and its solver were found above")
+            };
+            for i in 0..steps as u64 {
+                let t_i = now + (i + 1) as f64 * h;
+                modal_vehicle_step(
+                    &self.model,
+                    md,
+                    solver,
+                    &mut self.state,
+                    &mut self.scratch,
+                    t_i,
+                )?;
+            }
+            self.state.time = t;
+            return Ok(());
+        }
         if let Some(md) = &mut self.modal_deck {
             let p = &self.model.params;
             let nm = Newmark::new(p.newmark_beta, p.newmark_gamma, h);
@@ -1039,6 +1094,48 @@ impl System {
         Ok(())
     }
 
+    /// The modal step solver of step length `h` (vehicles on the deck in its modes).
+    fn modal_solver_for(&mut self, h: f64) -> Result<usize, StepError> {
+        let key = h.to_bits();
+        if let Some(i) = self.modal_solvers.iter().position(|s| s.key == key) {
+            return Ok(i);
+        }
+        let numerical = |why| StepError::Numerical {
+            t: self.state.time,
+            why,
+        };
+        let md = (self.modal_deck.as_ref()).ok_or_else(|| numerical("no modal deck".into()))?;
+        let p = &self.model.params;
+        let nm = Newmark::new(p.newmark_beta, p.newmark_gamma, h);
+        let solver = ModalContactSolver::new(
+            md.flexibility(&nm),
+            self.model.n_t,
+            &self.vehicle_blocks(&nm),
+        )
+        .map_err(numerical)?;
+        if self.modal_solvers.len() >= 2 {
+            self.modal_solvers.remove(0);
+        }
+        self.modal_solvers.push(ModalStepSolver {
+            key,
+            newmark: nm,
+            solver,
+        });
+        Ok(self.modal_solvers.len() - 1)
+    }
+
+    /// Each vehicle's effective stiffness over a step, K + a0 M + a1 C (offset, size, dense).
+    fn vehicle_blocks(&self, nm: &Newmark) -> Vec<(usize, usize, Vec<f64>)> {
+        (self.model.train.blocks.iter())
+            .map(|b| {
+                let a = (0..b.k.len())
+                    .map(|i| b.k[i] + nm.a0 * b.m[i] + nm.a1 * b.c[i])
+                    .collect();
+                (b.offset, b.size, a)
+            })
+            .collect()
+    }
+
     fn solver_for(&mut self, h: f64) -> Result<usize, StepError> {
         let key = h.to_bits();
         if let Some(i) = self.solvers.iter().position(|s| s.key == key) {
@@ -1050,14 +1147,7 @@ impl System {
         a_tt.add_scaled(&self.model.k_t, 1.0);
         a_tt.add_scaled(&self.model.m_t, nm.a0);
         a_tt.add_scaled(&self.model.c_t, nm.a1);
-        let a_vv: Vec<_> = (self.model.train.blocks.iter())
-            .map(|b| {
-                let a = (0..b.k.len())
-                    .map(|i| b.k[i] + nm.a0 * b.m[i] + nm.a1 * b.c[i])
-                    .collect();
-                (b.offset, b.size, a)
-            })
-            .collect();
+        let a_vv = self.vehicle_blocks(&nm);
         let solver =
             ContactSolver::new(&a_tt.to_csr(), &a_vv).map_err(|why| StepError::Numerical {
                 t: self.state.time,
@@ -1341,6 +1431,13 @@ fn moving_loads_only(track: Option<&Track>, train: &Train, contact: ContactModel
         && (train.axles.iter()).all(|a| a.m == 0.0 && a.k == 0.0 && a.c == 0.0 && a.b.is_empty())
 }
 
+/// Vehicles (masses, springs, dampers at the axles) ride on the deck in its own modes where
+/// the deck carries them directly (the direct track), on the rigid contact, and the deck is
+/// small enough for its dense flexibility over a step (`ModalContactSolver`).
+fn vehicles_on_modes(track: Option<&Track>, deck: &Deck, contact: ContactModel) -> bool {
+    track.is_none() && contact != ContactModel::Hertz && deck.n_dofs <= VEHICLES_MAX_DOFS
+}
+
 /// Moves the train over a step of length `h` and returns its acceleration at the step's end.
 /// Constant acceleration over the step; the train stops, never reverses.
 fn move_train(s: &mut State, h: f64) -> f64 {
@@ -1372,13 +1469,71 @@ fn modal_step(
     } = scratch;
     model.contacts_into(s.front_x, s.speed, accel, t, false, contacts)?;
     model.forces(contacts, true, rhs);
-    md.step(nm, rhs, &mut s.modal, &mut s.x, &mut s.a, ym);
+    md.step(nm, rhs, &mut s.modal, &mut s.x, &mut s.a, None, ym);
     if s.x.iter().any(|v| !v.is_finite()) {
         return Err(StepError::Numerical {
             t,
             why: "the solution is not finite".into(),
         });
     }
+    s.time = t;
+    update_envelopes(model, s, contacts);
+    Ok(())
+}
+
+/// One step of vehicles on the deck in its own modes (`ModalContactSolver`): the right-hand
+/// side as in `step` but for the deck's own M and C (the modes carry them), the couplings
+/// solved against the deck's flexibility over the step, which gives the load on the deck at
+/// the step's end; the modal step turns that load into the deck's motion, and the vehicles
+/// take their Newmark update.
+fn modal_vehicle_step(
+    model: &Model,
+    md: &mut ModalDeck,
+    solver: &ModalStepSolver,
+    s: &mut State,
+    scratch: &mut Scratch,
+    t: f64,
+) -> Result<(), StepError> {
+    let nm = solver.newmark;
+    let accel = move_train(s, nm.h);
+    let Scratch {
+        ym,
+        yc,
+        rhs,
+        contacts,
+        work,
+        ..
+    } = scratch;
+    model.contacts_into(s.front_x, s.speed, accel, t, true, contacts)?;
+    nm.predictors(&s.x, &s.v, &s.a, ym, yc);
+    model.forces(contacts, true, rhs);
+    model.vehicles_mul_add(contacts, ym, yc, rhs);
+    for (axle, c) in model.train.axles.iter().zip(contacts.iter()) {
+        if axle.m != 0.0 {
+            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(yc), rhs);
+        }
+    }
+    let couplings = model.couplings(contacts, Some(&nm));
+    solver
+        .solver
+        .solve(
+            &couplings,
+            |dofs| md.free_response(&nm, &s.modal, dofs),
+            rhs,
+        )
+        .map_err(|why| StepError::Numerical { t, why })?;
+    if rhs.iter().any(|v| !v.is_finite()) {
+        return Err(StepError::Numerical {
+            t,
+            why: "the solution is not finite".into(),
+        });
+    }
+    let n_t = model.n_t;
+    let (xt, xv) = s.x.split_at_mut(n_t);
+    let (vt, vv) = s.v.split_at_mut(n_t);
+    let (at, av) = s.a.split_at_mut(n_t);
+    md.step(&nm, &rhs[..n_t], &mut s.modal, xt, at, Some(vt), work);
+    nm.correct(&rhs[n_t..], xv, vv, av);
     s.time = t;
     update_envelopes(model, s, contacts);
     Ok(())
@@ -1640,7 +1795,7 @@ fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)])
 mod tests {
     use super::*;
     use crate::model::train::crossing_time;
-    use crate::model::{TrackModel, VehicleModel};
+    use crate::model::{Roughness, TrackModel, VehicleModel};
 
     /// The deck in its own modes (kept to 2 f_max, the rest statically) against the nodal
     /// formulation of the same modal damping (every mode, the dense C of `ModalDamping`),
@@ -1704,10 +1859,98 @@ mod tests {
 
     /// The modal state travels with the rest: saved, restored into a fresh system and run on,
     /// the deck in its modes continues bit for bit; a state without it is refused.
+    /// Vehicles on the deck in its own modes (`modal_vehicle_step`) against the nodal
+    /// formulation of the same modal damping, which keeps every mode of the mesh: ICE 3 (eight
+    /// 10-DOF cars) at 200 km/h over three continuous 30 m spans (f1 = 3 Hz), on a smooth and
+    /// on a rough track. What the deck carries within 0.5 % (2 % for the shear, as for moving
+    /// loads above); what the cars feel within 1 %: car-body accelerations and contact forces
+    /// (measured: 4e-4 at most, 3e-3 for the shear). Not the deck's accelerations, for the
+    /// reason the test above gives.
+    #[test]
+    fn vehicles_on_the_deck_in_its_modes_match_the_nodal_modal_damping() {
+        let (l, m, f1) = (30.0, 1.5e4, 3.0);
+        let ei = (2.0 * l * l * f1 / std::f64::consts::PI).powi(2) * m;
+        for roughness in [Roughness::Smooth, Roughness::GermanLow] {
+            let p = Parameters {
+                track_model: TrackModel::Direct,
+                train: "ice3_velaro_e".into(),
+                spans: vec![l; 3],
+                continuous: true,
+                e_b: 40.0e9,
+                i_be: ei / 40.0e9,
+                m_be: m,
+                xi_b: 0.01,
+                l_be: 1.0,
+                speed: 200.0,
+                roughness,
+                approach_length: 10.0,
+                damping_model: DampingModel::Modal,
+                dt: 1.0 / 300.0,
+                ..Parameters::default()
+            };
+            let mut fast = System::new(p.clone()).expect("model");
+            assert!(
+                (fast.modal_deck.as_ref()).is_some_and(ModalDeck::carries_vehicles),
+                "cars on a direct track"
+            );
+            let mut nodal = System::new_nodal(p.clone()).expect("model");
+            assert!(nodal.modal_deck.is_none());
+            let stop = crossing_time(&p);
+            fast.advance_to(stop).expect("fast");
+            nodal.advance_to(stop).expect("nodal");
+            let (a, b) = (fast.outputs(), nodal.outputs());
+            let check = |what: &str, x: f64, y: f64, tol: f64| {
+                let e = (x - y) / y;
+                eprintln!("{roughness:?} {what}: modes {x:.6e}, nodal {y:.6e} ({e:+.2e})");
+                assert!(e.abs() < tol, "{roughness:?} {what}: {x} vs {y}");
+            };
+            check("deck_w_max", a.deck_w_max, b.deck_w_max, 0.005);
+            for k in 0..3 {
+                check("span_w_max", a.span_w_max[k], b.span_w_max[k], 0.005);
+                check("span_m_max", a.span_m_max[k], b.span_m_max[k], 0.005);
+                check("span_m_min", a.span_m_min[k], b.span_m_min[k], 0.005);
+                check("span_v_max", a.span_v_max[k], b.span_v_max[k], 0.02);
+            }
+            for j in [0, 3] {
+                check(
+                    "support_rotation_max",
+                    a.support_rotation_max[j],
+                    b.support_rotation_max[j],
+                    0.005,
+                );
+            }
+            check("car_a_max", a.car_a_max, b.car_a_max, 0.01);
+            check(
+                "train_car_a_max",
+                a.train_car_a_max,
+                b.train_car_a_max,
+                0.01,
+            );
+            check(
+                "contact_force_min",
+                a.contact_force_min,
+                b.contact_force_min,
+                0.01,
+            );
+            check(
+                "contact_force_max",
+                a.contact_force_max,
+                b.contact_force_max,
+                0.01,
+            );
+        }
+    }
+
     #[test]
     fn the_modal_state_is_saved_and_restored() {
+        for vehicle_model in [VehicleModel::MovingForce, VehicleModel::Car10Dof] {
+            modal_state_saved_and_restored(vehicle_model);
+        }
+    }
+
+    fn modal_state_saved_and_restored(vehicle_model: VehicleModel) {
         let p = Parameters {
-            vehicle_model: VehicleModel::MovingForce,
+            vehicle_model,
             track_model: TrackModel::Direct,
             spans: vec![20.0, 25.0],
             l_be: 1.0,
