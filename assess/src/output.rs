@@ -896,7 +896,7 @@ fn report(
             lm71.join("; ")
         }
     );
-    if let Some(sentence) = lm71_sentence(a) {
+    if let Some(sentence) = lm71_sentence(a, rows) {
         let _ = writeln!(s, "{sentence}\n");
     }
     let _ = writeln!(s, "## Every check, {range_text}\n");
@@ -1111,7 +1111,7 @@ pub fn headline(
             );
         }
         let _ = writeln!(s, "{counts}. Per check:\n\n{}", check_summary(&bridge_rows));
-        if let Some(sentence) = lm71_sentence(a) {
+        if let Some(sentence) = lm71_sentence(a, &bridge_rows) {
             let _ = writeln!(s, "{sentence}\n");
         }
     }
@@ -1163,52 +1163,74 @@ fn check_summary(rows: &[Row]) -> String {
     parts.concat()
 }
 
-/// The reading of EN 1991-2 §6.4.6.5(3) behind a failed `dynamic_factor`: the design takes the
-/// greater of Φ × LM71 and (1 + φ'_dyn + φ''/2) × the real train, so what matters is how the
-/// latter compares with the former. Deflection stands for the load effect here: the largest
-/// (1 + φ'_dyn + φ''/2) × static deflection of a train's over every speed of the assessment
-/// proper and every span, against LM71 × Φ's of the same span (α = 1): (ratio, train, speed
-/// [km/h], span).
-pub fn against_lm71(a: &BridgeAssessment) -> Option<(f64, String, f64, usize)> {
-    let (v0, v1) = assessment_range(a);
-    let n0 = a.frequencies.first().copied().unwrap_or(f64::NAN);
-    let mut worst: Option<(f64, String, f64, usize)> = None;
-    for tr in &a.trains {
-        for r in tr
-            .responses
-            .iter()
-            .filter(|r| r.speed >= v0 - 1e-9 && r.speed <= v1 + 1e-9)
-        {
-            for k in 0..a.bridge.spans.len() {
-                let design = dynamic_factor(a, tr, r, k, n0, crate::checks::Effect::Deflection)
-                    * tr.static_span_w[k];
-                // α × LM71 × Φ: the load the line is classified for (§6.3.2(3)).
-                let ratio = design / (a.bridge.alpha * a.lm71_phi[k]);
-                if ratio.is_finite() && worst.as_ref().is_none_or(|w| ratio > w.0) {
-                    worst = Some((ratio, tr.train.name.clone(), r.speed, k + 1));
-                }
-            }
-        }
-    }
-    worst
+/// EN 1991-2 §6.4.6.5(3) in one sentence, effect by effect: the design takes the greater of
+/// Φ × α × LM71 (or SW/0 where it governs) and (1 + φ'_dyn + φ''/2) × the real train, so a
+/// bridge designed for the former covers the trains in an effect where every train's
+/// `design_load_cover` row passes. From this bridge's rows (None without any).
+fn lm71_sentence(a: &BridgeAssessment, rows: &[Row]) -> Option<String> {
+    lm71_sentence_of(&a.bridge.name, a.bridge.alpha, rows)
 }
 
-/// One sentence on [`against_lm71`], for the headline and the report.
-fn lm71_sentence(a: &BridgeAssessment) -> Option<String> {
-    let (ratio, train, speed, span) = against_lm71(a)?;
-    Some(format!(
-        "Against the static design load (§6.4.6.5(3): the design takes the greater of Φ × LM71 \
-         and (1 + φ'_dyn + φ''/2) × the real train), the largest (1 + φ'_dyn + φ''/2) × static \
-         deflection of any train is {:.1} % of α × LM71 × Φ's (α = {}; {train} at {speed:.0} \
-         km/h, span {span}; deflection standing for the load effect), so {}.",
-        ratio * 100.0,
-        a.bridge.alpha,
-        if ratio <= 1.0 {
-            "in deflection, a design for α × LM71 × Φ covers every train's dynamic effect on \
-             this deck at the speeds run"
+/// [`lm71_sentence`] of bridge `bridge` (its name) with α = `alpha`.
+fn lm71_sentence_of(bridge: &str, alpha: f64, rows: &[Row]) -> Option<String> {
+    let (mut covered, mut exceeded) = (Vec::new(), Vec::new());
+    for check in Check::ALL {
+        let Check::DesignLoadCover(effect) = check else {
+            continue;
+        };
+        let of: Vec<&Row> = (rows.iter())
+            .filter(|r| r.bridge == bridge && r.check == check && r.train != LM71)
+            .filter(|r| r.assessed)
+            .collect();
+        let Some(worst) = of.iter().max_by(|x, y| {
+            (x.verdict.worst.utilisation()).total_cmp(&y.verdict.worst.utilisation())
+        }) else {
+            continue;
+        };
+        let w = &worst.verdict.worst;
+        let above = of.iter().filter(|r| !r.passes()).count();
+        if above == 0 {
+            covered.push(format!(
+                "{} (worst {:.1} %)",
+                effect.name(),
+                100.0 * w.value
+            ));
         } else {
-            "the dynamic effect of the trains exceeds a design for α × LM71 × Φ"
+            exceeded.push(format!(
+                "{} ({:.1} %: {} at {:.0} km/h, span {}; {above} of {} trains above)",
+                effect.name(),
+                100.0 * w.value,
+                worst.train,
+                w.speed,
+                w.span,
+                of.len()
+            ));
         }
+    }
+    if covered.is_empty() && exceeded.is_empty() {
+        return None;
+    }
+    let list = |items: &[String], last: &str| match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., end] => format!("{} {last} {end}", rest.join(", ")),
+    };
+    let answer = match (covered.is_empty(), exceeded.is_empty()) {
+        (false, true) => format!("covers every train in {}", list(&covered, "and")),
+        (true, false) => format!("does not cover the trains in {}", list(&exceeded, "or")),
+        _ => format!(
+            "covers every train in {}, not in {}",
+            list(&covered, "and"),
+            list(&exceeded, "or")
+        ),
+    };
+    Some(format!(
+        "Against the static design load (§6.4.6.5(3): the design takes the greater of \
+         Φ × α × LM71, or SW/0 where it governs, and (1 + φ'_dyn + φ''/2) × the real train; \
+         α = {}), a design for Φ × α × LM71 {answer}, as the `design_load_cover` rows give \
+         it (the largest (1 + φ'_dyn + φ''/2) × static effect of a train over the design \
+         load's, at the speeds run).",
+        alpha
     ))
 }
 
@@ -1499,6 +1521,7 @@ pub fn dynamic_factor_rows(a: &BridgeAssessment) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::checks::Effect;
 
     fn p(speed: f64, value: f64) -> Point {
         Point {
@@ -1507,6 +1530,63 @@ mod tests {
             limit: 3.5,
             span: 1,
         }
+    }
+
+    /// A `design_load_cover` row: `value` against EN 1991-2 §6.4.6.5(3)'s limit, 1 (the train's
+    /// dynamic effect at most the design load's).
+    fn cover(train: &str, effect: Effect, value: f64, assessed: bool) -> Row {
+        let worst = Point {
+            speed: 190.0,
+            value,
+            limit: 1.0,
+            span: 2,
+        };
+        Row {
+            bridge: "b".into(),
+            train: train.into(),
+            check: Check::DesignLoadCover(effect),
+            verdict: Verdict {
+                worst,
+                pass: value <= 1.0,
+            },
+            assessed,
+            variant: Variant::Nominal,
+        }
+    }
+
+    #[test]
+    fn the_lm71_sentence_answers_effect_by_effect() {
+        use Effect::*;
+        let mut rows = vec![
+            cover("t1", SaggingMoment, 0.9, true),
+            cover("t2", SaggingMoment, 1.2, true),
+            cover("t1", HoggingMoment, 0.83, true),
+            cover("t2", HoggingMoment, 0.5, true),
+            cover("t1", Shear, 0.52, true),
+            cover("t2", Shear, 0.4, true),
+            cover("t1", Deflection, 1.05, true),
+            cover("t2", Deflection, 1.1, true),
+            // Not assessed: counts neither way, however large.
+            cover("t3", Shear, 9.0, false),
+        ];
+        let s = lm71_sentence_of("b", 1.0, &rows).expect("rows");
+        assert!(
+            s.contains(
+                "covers every train in hogging moment (worst 83.0 %) and shear (worst 52.0 %), \
+                 not in sagging moment (120.0 %: t2 at 190 km/h, span 2; 1 of 2 trains above) \
+                 or deflection (110.0 %: t2 at 190 km/h, span 2; 2 of 2 trains above)"
+            ),
+            "{s}"
+        );
+        assert!(s.contains("α = 1)"), "{s}");
+        rows.retain(|r| r.verdict.pass);
+        let s = lm71_sentence_of("b", 1.0, &rows).expect("rows");
+        assert!(
+            s.contains("covers every train in sagging moment (worst 90.0 %), hogging moment"),
+            "{s}"
+        );
+        assert!(!s.contains("not in"), "{s}");
+        assert_eq!(lm71_sentence_of("other bridge", 1.0, &rows), None);
     }
 
     #[test]
