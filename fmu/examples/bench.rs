@@ -197,34 +197,38 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             walls[1] / walls[0]
         );
     }
-    // Issue 18: a whole assessment crossing of the Wouri deck (direct track, HSLM-A1,
-    // 200 km/h, damping_model modal, the assessment's step and approaches), built afresh
-    // each time as the assessment does, after a first one that solves the deck's modes
-    // (each later build finds them in the process's memo). Goal: <= 6 µs a Newmark step.
-    let crossing = Parameters {
-        damping_model: DampingModel::Modal,
-        ..assessment
-    };
-    let stop = crossing_time(&crossing);
-    let steps = (stop / crossing.dt).round();
-    let mut first = System::new(crossing.clone())?;
-    first.advance_to(stop)?;
-    let (runs, cpu0, t0) = (10, thread_cpu_seconds(), Instant::now());
-    for _ in 0..runs {
-        let mut sys = System::new(crossing.clone())?;
-        sys.advance_to(stop)?;
-        std::hint::black_box(sys.outputs());
+    // Issue 18: a whole assessment crossing of the Wouri deck (direct track, 200 km/h,
+    // damping_model modal, the assessment's step and approaches), built afresh each time as
+    // the assessment does, after a first one that solves the deck's modes (each later build
+    // finds them in the process's memo). Goal: <= 6 µs a Newmark step for HSLM-A1. ICE 3 (eight
+    // 10-DOF cars on the deck in its modes) is the assessment's dearest kind of crossing.
+    for (train, runs) in [("hslm_a1", 10), ("ice3_velaro_e", 4)] {
+        let crossing = Parameters {
+            train: train.into(),
+            damping_model: DampingModel::Modal,
+            ..assessment.clone()
+        };
+        let stop = crossing_time(&crossing);
+        let steps = (stop / crossing.dt).round();
+        let mut first = System::new(crossing.clone())?;
+        first.advance_to(stop)?;
+        let (cpu0, t0) = (thread_cpu_seconds(), Instant::now());
+        for _ in 0..runs {
+            let mut sys = System::new(crossing.clone())?;
+            sys.advance_to(stop)?;
+            std::hint::black_box(sys.outputs());
+        }
+        let (wall, cpu) = (t0.elapsed().as_secs_f64(), thread_cpu_seconds() - cpu0);
+        println!(
+            "assessment crossing, Wouri deck (direct, {train}, 200 km/h, modal, dt = 1/300 s), {runs} runs built and run:"
+        );
+        println!(
+            "  {steps} steps each: {:.1} µs per step (wall), {:.1} µs of CPU; {:.2} crossings per CPU-second",
+            wall / (runs as f64 * steps) * 1e6,
+            cpu / (runs as f64 * steps) * 1e6,
+            runs as f64 / cpu
+        );
     }
-    let (wall, cpu) = (t0.elapsed().as_secs_f64(), thread_cpu_seconds() - cpu0);
-    println!(
-        "assessment crossing, Wouri deck (direct, HSLM-A1, 200 km/h, modal, dt = 1/300 s), {runs} runs built and run:"
-    );
-    println!(
-        "  {steps} steps each: {:.1} µs per step (wall), {:.1} µs of CPU; {:.2} crossings per CPU-second",
-        wall / (runs as f64 * steps) * 1e6,
-        cpu / (runs as f64 * steps) * 1e6,
-        runs as f64 / cpu
-    );
     println!("peak resident memory: {:.1} MB", peak_rss_mb());
     Ok(())
 }
