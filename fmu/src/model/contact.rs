@@ -133,31 +133,29 @@ impl VehicleInverse {
         Ok(VehicleInverse { blocks, block_of })
     }
 
+    /// The vehicle block of a coupling's suspension point: Some(None) without one, None if
+    /// it spans two vehicles.
+    fn block(&self, c: &Coupling) -> Option<Option<usize>> {
+        let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
+        match blocks.next() {
+            None => Some(None),
+            Some(k) => blocks.all(|j| j == k).then_some(Some(k)),
+        }
+    }
+
     /// The vehicle block of each coupling's suspension point (a coupling without one gets a
     /// group of its own), or None if one point spans two vehicles.
     fn vehicle_of(&self, couplings: &[&Coupling]) -> Option<Vec<usize>> {
         let alone = self.blocks.len();
-        couplings
-            .iter()
-            .enumerate()
-            .map(|(i, c)| {
-                let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
-                match blocks.next() {
-                    None => Some(alone + i),
-                    Some(k) => blocks.all(|j| j == k).then_some(k),
-                }
-            })
+        (couplings.iter().enumerate())
+            .map(|(i, c)| Some(self.block(c)?.unwrap_or(alone + i)))
             .collect()
     }
 
     /// The vehicle block of each coupling's suspension point, None if it has none or spans two.
     fn vehicle_of_each(&self, couplings: &[&Coupling]) -> Vec<Option<usize>> {
         (couplings.iter())
-            .map(|c| {
-                let mut blocks = c.b.iter().map(|&(d, _)| self.block_of[d]);
-                let first = blocks.next()?;
-                blocks.all(|k| k == first).then_some(first)
-            })
+            .map(|c| self.block(c).flatten())
             .collect()
     }
 
@@ -170,6 +168,14 @@ impl VehicleInverse {
             tmp.clear();
             tmp.extend((0..b).map(|r| (0..b).map(|c| blk.inv[r * b + c] * part[c]).sum::<f64>()));
             part.copy_from_slice(&tmp);
+        }
+    }
+
+    /// v ← v − A_vv⁻¹ w: the vehicles' part of x = y − S₀⁻¹ W z.
+    fn subtract(&self, mut w: Vec<f64>, v: &mut [f64]) {
+        self.apply(&mut w);
+        for (x, w) in v.iter_mut().zip(&w) {
+            *x -= w;
         }
     }
 
@@ -371,13 +377,10 @@ impl ContactSolver {
         )?;
         // x = y − S₀⁻¹ W z: on the track, A_tt⁻¹ (r_t − Σ N_k z_k), the sum being nonzero only
         // under the wheels, so it is subtracted on the reach before the back pass.
-        let (q, mut wv) = loads(&active, &at, &z, dofs.len(), rv.len());
+        let (q, wv) = loads(&active, &at, &z, dofs.len(), rv.len());
         self.a_tt.subtract_forward(&self.reach, &q);
         self.a_tt.finish_solve(rt);
-        self.vehicles.apply(&mut wv);
-        for (x, w) in rv.iter_mut().zip(&wv) {
-            *x -= w;
-        }
+        self.vehicles.subtract(wv, rv);
         Ok(())
     }
 
@@ -454,10 +457,7 @@ impl ContactSolver {
             self.a_tt.subtract_forward(&self.reach, &q);
             self.a_tt.finish_solve(rt);
         }
-        self.vehicles.apply(&mut wv);
-        for (x, w) in rv.iter_mut().zip(&wv) {
-            *x -= w;
-        }
+        self.vehicles.subtract(wv, rv);
         Ok(())
     }
 }
@@ -538,14 +538,11 @@ impl ModalContactSolver {
         let at = positions(&active, &dofs);
         let by_vehicle = self.vehicles.blocks.len() > 1;
         let z = capacitance_solve(&active, &at, &gram, &y_at, rv, &self.vehicles, by_vehicle)?;
-        let (q, mut wv) = loads(&active, &at, &z, len, rv.len());
+        let (q, wv) = loads(&active, &at, &z, len, rv.len());
         for (&d, q) in dofs.iter().zip(&q) {
             rt[d] -= q;
         }
-        self.vehicles.apply(&mut wv);
-        for (x, w) in rv.iter_mut().zip(&wv) {
-            *x -= w;
-        }
+        self.vehicles.subtract(wv, rv);
         Ok(())
     }
 }

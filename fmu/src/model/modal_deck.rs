@@ -124,11 +124,6 @@ impl ModalDeck {
         !self.inverse_stiffness.is_empty()
     }
 
-    /// Mode j's effective stiffness over a step, ω² + a0 + a1 · 2ξω: what `step` divides by.
-    fn step_stiffness(&self, nm: &Newmark, j: usize) -> f64 {
-        self.omega2[j] + nm.a0 + nm.a1 * self.damping[j]
-    }
-
     /// The deck's flexibility over a step, F = K⁻¹ + Φ (D⁻¹ − Ω⁻²) Φᵀ (D the modes'
     /// `step_stiffness`): the displacements `step` gives at the step's end per unit load
     /// then, the modes' known part apart. Dense, row-major, symmetric to the last bit; needs
@@ -136,7 +131,9 @@ impl ModalDeck {
     pub fn flexibility(&self, nm: &Newmark) -> Vec<f64> {
         let (n, r) = (self.n, self.r);
         let g: Vec<f64> = (0..r)
-            .map(|j| 1.0 / self.step_stiffness(nm, j) - 1.0 / self.omega2[j])
+            .map(|j| {
+                1.0 / step_stiffness(nm, self.omega2[j], self.damping[j]) - 1.0 / self.omega2[j]
+            })
             .collect();
         let mut f = self.inverse_stiffness.clone();
         let mut t = vec![0.0; r];
@@ -166,9 +163,8 @@ impl ModalDeck {
         let (qd, qdd) = rest.split_at(r);
         let w: Vec<f64> = (0..r)
             .map(|j| {
-                let ym = nm.a0 * q[j] + nm.a2 * qd[j] + nm.a3 * qdd[j];
-                let yc = nm.a1 * q[j] + nm.a4 * qd[j] + nm.a5 * qdd[j];
-                (ym + self.damping[j] * yc) / self.step_stiffness(nm, j)
+                let (ym, yc) = nm.predictor(q[j], qd[j], qdd[j]);
+                (ym + self.damping[j] * yc) / step_stiffness(nm, self.omega2[j], self.damping[j])
             })
             .collect();
         dofs.iter()
@@ -232,10 +228,9 @@ impl ModalDeck {
         let (q, rest) = state.split_at_mut(r);
         let (qd, qdd) = rest.split_at_mut(r);
         for j in 0..r {
-            let ym = nm.a0 * q[j] + nm.a2 * qd[j] + nm.a3 * qdd[j];
-            let yc = nm.a1 * q[j] + nm.a4 * qd[j] + nm.a5 * qdd[j];
-            let c = self.damping[j];
-            let q_new = (p[j] + ym + c * yc) / (self.omega2[j] + nm.a0 + nm.a1 * c);
+            let (ym, yc) = nm.predictor(q[j], qd[j], qdd[j]);
+            let q_new = (p[j] + ym + self.damping[j] * yc)
+                / step_stiffness(nm, self.omega2[j], self.damping[j]);
             let a_new = nm.a0 * (q_new - q[j]) - nm.a2 * qd[j] - nm.a3 * qdd[j];
             qd[j] += nm.a6 * qdd[j] + nm.a7 * a_new;
             qdd[j] = a_new;
@@ -265,6 +260,12 @@ impl ModalDeck {
             *xi += wi;
         }
     }
+}
+
+/// A mode's effective stiffness over a step, ω² + a0 + a1 · 2ξω (`damping` = 2ξω): what
+/// `ModalDeck::step` divides by.
+fn step_stiffness(nm: &Newmark, omega2: f64, damping: f64) -> f64 {
+    omega2 + nm.a0 + nm.a1 * damping
 }
 
 /// The part of the modal damping that is not βK, Σ_{ω_i ≤ ω_max} d_i (Mφ_i)(Mφ_i)ᵀ on the

@@ -36,9 +36,16 @@ impl Newmark {
     /// M (a0 x + a2 v + a3 a) and C (a1 x + a4 v + a5 a).
     pub fn predictors(&self, x: &[f64], v: &[f64], a: &[f64], ym: &mut [f64], yc: &mut [f64]) {
         for i in 0..x.len() {
-            ym[i] = self.a0 * x[i] + self.a2 * v[i] + self.a3 * a[i];
-            yc[i] = self.a1 * x[i] + self.a4 * v[i] + self.a5 * a[i];
+            (ym[i], yc[i]) = self.predictor(x[i], v[i], a[i]);
         }
+    }
+
+    /// `predictors` of one DOF: (a0 x + a2 v + a3 a, a1 x + a4 v + a5 a).
+    pub fn predictor(&self, x: f64, v: f64, a: f64) -> (f64, f64) {
+        (
+            self.a0 * x + self.a2 * v + self.a3 * a,
+            self.a1 * x + self.a4 * v + self.a5 * a,
+        )
     }
 
     /// Given the new displacement `x_new`, updates `x`, `v`, `a` in place.

@@ -689,6 +689,16 @@ impl Model {
         self.vehicles_mul_add(contacts, u, w, y);
     }
 
+    /// The known part of the wheelsets' convective acceleration on the right-hand side `y`,
+    /// 2v N′ẋ with ẋ = a1 X − yc: its −yc part (the a1 X part is in the couplings).
+    fn convective_mul_add(&self, contacts: &[Contact], yc: &[f64], y: &mut [f64]) {
+        for (axle, c) in self.train.axles.iter().zip(contacts) {
+            if axle.m != 0.0 {
+                c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(yc), y);
+            }
+        }
+    }
+
     /// y += M u + C w of the vehicles' dense blocks and the moving wheel terms: all of
     /// `mass_damping_mul_add` but the track/deck's own M and C (which the deck in its modes
     /// applies in modal terms).
@@ -1045,7 +1055,10 @@ impl System {
             let solver = self.modal_solver_for(h)?;
             let (Some(md), Some(solver)) = (&mut self.modal_deck, self.modal_solvers.get(solver))
             else {
-                unreachable!("a modal deck and its solver were found above")
+                return Err(StepError::Numerical {
+                    t: now,
+                    why: "the modal deck's step solver is missing".into(),
+                });
             };
             for i in 0..steps as u64 {
                 let t_i = now + (i + 1) as f64 * h;
@@ -1113,15 +1126,12 @@ impl System {
             &self.vehicle_blocks(&nm),
         )
         .map_err(numerical)?;
-        if self.modal_solvers.len() >= 2 {
-            self.modal_solvers.remove(0);
-        }
-        self.modal_solvers.push(ModalStepSolver {
+        let entry = ModalStepSolver {
             key,
             newmark: nm,
             solver,
-        });
-        Ok(self.modal_solvers.len() - 1)
+        };
+        Ok(keep_two(&mut self.modal_solvers, entry))
     }
 
     /// Each vehicle's effective stiffness over a step, K + a0 M + a1 C (offset, size, dense).
@@ -1153,16 +1163,12 @@ impl System {
                 t: self.state.time,
                 why,
             })?;
-        // Two step lengths are enough: the regular one and a final partial one.
-        if self.solvers.len() >= 2 {
-            self.solvers.remove(0);
-        }
-        self.solvers.push(StepSolver {
+        let entry = StepSolver {
             key,
             newmark: nm,
             solver,
-        });
-        Ok(self.solvers.len() - 1)
+        };
+        Ok(keep_two(&mut self.solvers, entry))
     }
 
     pub fn outputs(&self) -> Outputs {
@@ -1319,6 +1325,16 @@ impl System {
     }
 }
 
+/// Adds a step length's solver to `cache` and returns its index. Two step lengths are enough:
+/// the regular one and a final partial one; the older goes.
+fn keep_two<T>(cache: &mut Vec<T>, entry: T) -> usize {
+    if cache.len() >= 2 {
+        cache.remove(0);
+    }
+    cache.push(entry);
+    cache.len() - 1
+}
+
 /// How many Newmark steps integrate a span of time: the fewest no longer than dt.
 fn newmark_steps(span: f64, dt: f64) -> f64 {
     ((span / dt) * (1.0 - 1e-12)).ceil().max(1.0)
@@ -1359,12 +1375,7 @@ fn step(
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
     model.forces(&contacts, true, rhs);
     model.mass_damping_mul_add(&contacts, ym, yc, uw, rhs);
-    // The known part of the wheelset's convective acceleration, 2v N′ẋ (ẋ = a1 X − yc).
-    for (axle, c) in model.train.axles.iter().zip(&contacts) {
-        if axle.m != 0.0 {
-            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(yc), rhs);
-        }
-    }
+    model.convective_mul_add(&contacts, yc, rhs);
     let mut hertz_step = None;
     if let Some(hz) = &model.hertz {
         let (gaps, axles) = model.gaps(hz, &contacts);
@@ -1508,11 +1519,7 @@ fn modal_vehicle_step(
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
     model.forces(contacts, true, rhs);
     model.vehicles_mul_add(contacts, ym, yc, rhs);
-    for (axle, c) in model.train.axles.iter().zip(contacts.iter()) {
-        if axle.m != 0.0 {
-            c.n.axpy(2.0 * axle.m * c.speed * c.dn.dot(yc), rhs);
-        }
-    }
+    model.convective_mul_add(contacts, yc, rhs);
     let couplings = model.couplings(contacts, Some(&nm));
     solver
         .solver
@@ -1808,12 +1815,24 @@ mod tests {
     /// (tests/validation_modal_superposition.rs) checks them against modes to 30 Hz.
     #[test]
     fn the_deck_in_its_modes_matches_the_nodal_modal_damping() {
-        let (l, m, f1) = (30.0, 1.5e4, 3.0);
-        let ei = (2.0 * l * l * f1 / std::f64::consts::PI).powi(2) * m;
         let p = Parameters {
             vehicle_model: VehicleModel::MovingForce,
-            track_model: TrackModel::Direct,
             train: "hslm_a1".into(),
+            speed: 168.0,
+            ..three_30m_spans()
+        };
+        let (fast, a, b) = modal_and_nodal(&p);
+        assert!(fast.modal_deck.is_some(), "moving loads on a direct track");
+        deck_effects_agree("", &a, &b);
+    }
+
+    /// The direct track on three continuous 30 m spans, f1 = 3 Hz, 1 m elements, ξ_b = 1 % on
+    /// every mode (`damping_model` modal), the assessment's step, 10 m approaches.
+    fn three_30m_spans() -> Parameters {
+        let (l, m, f1) = (30.0, 1.5e4, 3.0);
+        let ei = (2.0 * l * l * f1 / std::f64::consts::PI).powi(2) * m;
+        Parameters {
+            track_model: TrackModel::Direct,
             spans: vec![l; 3],
             continuous: true,
             e_b: 40.0e9,
@@ -1821,44 +1840,50 @@ mod tests {
             m_be: m,
             xi_b: 0.01,
             l_be: 1.0,
-            speed: 168.0,
             approach_length: 10.0,
             damping_model: DampingModel::Modal,
             dt: 1.0 / 300.0,
             ..Parameters::default()
-        };
-        let mut fast = System::new(p.clone()).expect("model");
-        assert!(fast.modal_deck.is_some(), "moving loads on a direct track");
-        let mut nodal = System::new_nodal(p.clone()).expect("model");
-        assert!(nodal.modal_deck.is_none());
-        let stop = crossing_time(&p);
-        fast.advance_to(stop).expect("fast");
-        nodal.advance_to(stop).expect("nodal");
-        let (a, b) = (fast.outputs(), nodal.outputs());
-        let check = |what: &str, x: f64, y: f64, tol: f64| {
-            let e = (x - y) / y;
-            eprintln!("{what}: modes {x:.6e}, nodal {y:.6e} ({e:+.2e})");
-            assert!(e.abs() < tol, "{what}: {x} vs {y}");
-        };
-        check("deck_w_max", a.deck_w_max, b.deck_w_max, 0.005);
-        for k in 0..3 {
-            check("span_w_max", a.span_w_max[k], b.span_w_max[k], 0.005);
-            check("span_m_max", a.span_m_max[k], b.span_m_max[k], 0.005);
-            check("span_m_min", a.span_m_min[k], b.span_m_min[k], 0.005);
-            check("span_v_max", a.span_v_max[k], b.span_v_max[k], 0.02);
-        }
-        for j in [0, 3] {
-            check(
-                "support_rotation_max",
-                a.support_rotation_max[j],
-                b.support_rotation_max[j],
-                0.005,
-            );
         }
     }
 
-    /// The modal state travels with the rest: saved, restored into a fresh system and run on,
-    /// the deck in its modes continues bit for bit; a state without it is refused.
+    /// The same crossing with the deck in its own modes (`System::new`) and in the nodal
+    /// formulation of the same damping (`System::new_nodal`), each run to its natural stop:
+    /// the first system, and the two systems' outputs.
+    fn modal_and_nodal(p: &Parameters) -> (System, Outputs, Outputs) {
+        let mut fast = System::new(p.clone()).expect("model");
+        let mut nodal = System::new_nodal(p.clone()).expect("model");
+        assert!(nodal.modal_deck.is_none());
+        let stop = crossing_time(p);
+        fast.advance_to(stop).expect("fast");
+        nodal.advance_to(stop).expect("nodal");
+        let (a, b) = (fast.outputs(), nodal.outputs());
+        (fast, a, b)
+    }
+
+    /// `x` (modes) within `tol` of `y` (nodal), relatively; `case` names the run.
+    fn agrees(case: &str, what: &str, x: f64, y: f64, tol: f64) {
+        let e = (x - y) / y;
+        eprintln!("{case}{what}: modes {x:.6e}, nodal {y:.6e} ({e:+.2e})");
+        assert!(e.abs() < tol, "{case}{what}: {x} vs {y}");
+    }
+
+    /// What the deck carries over three spans, modes against nodal: deflections, moments and
+    /// end rotations within 0.5 %, shears within 2 %.
+    fn deck_effects_agree(case: &str, a: &Outputs, b: &Outputs) {
+        agrees(case, "deck_w_max", a.deck_w_max, b.deck_w_max, 0.005);
+        for k in 0..3 {
+            agrees(case, "span_w_max", a.span_w_max[k], b.span_w_max[k], 0.005);
+            agrees(case, "span_m_max", a.span_m_max[k], b.span_m_max[k], 0.005);
+            agrees(case, "span_m_min", a.span_m_min[k], b.span_m_min[k], 0.005);
+            agrees(case, "span_v_max", a.span_v_max[k], b.span_v_max[k], 0.02);
+        }
+        for j in [0, 3] {
+            let (x, y) = (a.support_rotation_max[j], b.support_rotation_max[j]);
+            agrees(case, "support_rotation_max", x, y, 0.005);
+        }
+    }
+
     /// Vehicles on the deck in its own modes (`modal_vehicle_step`) against the nodal
     /// formulation of the same modal damping, which keeps every mode of the mesh: ICE 3 (eight
     /// 10-DOF cars) at 200 km/h over three continuous 30 m spans (f1 = 3 Hz), on a smooth and
@@ -1868,79 +1893,32 @@ mod tests {
     /// reason the test above gives.
     #[test]
     fn vehicles_on_the_deck_in_its_modes_match_the_nodal_modal_damping() {
-        let (l, m, f1) = (30.0, 1.5e4, 3.0);
-        let ei = (2.0 * l * l * f1 / std::f64::consts::PI).powi(2) * m;
         for roughness in [Roughness::Smooth, Roughness::GermanLow] {
             let p = Parameters {
-                track_model: TrackModel::Direct,
                 train: "ice3_velaro_e".into(),
-                spans: vec![l; 3],
-                continuous: true,
-                e_b: 40.0e9,
-                i_be: ei / 40.0e9,
-                m_be: m,
-                xi_b: 0.01,
-                l_be: 1.0,
                 speed: 200.0,
                 roughness,
-                approach_length: 10.0,
-                damping_model: DampingModel::Modal,
-                dt: 1.0 / 300.0,
-                ..Parameters::default()
+                ..three_30m_spans()
             };
-            let mut fast = System::new(p.clone()).expect("model");
+            let (fast, a, b) = modal_and_nodal(&p);
             assert!(
                 (fast.modal_deck.as_ref()).is_some_and(ModalDeck::carries_vehicles),
                 "cars on a direct track"
             );
-            let mut nodal = System::new_nodal(p.clone()).expect("model");
-            assert!(nodal.modal_deck.is_none());
-            let stop = crossing_time(&p);
-            fast.advance_to(stop).expect("fast");
-            nodal.advance_to(stop).expect("nodal");
-            let (a, b) = (fast.outputs(), nodal.outputs());
-            let check = |what: &str, x: f64, y: f64, tol: f64| {
-                let e = (x - y) / y;
-                eprintln!("{roughness:?} {what}: modes {x:.6e}, nodal {y:.6e} ({e:+.2e})");
-                assert!(e.abs() < tol, "{roughness:?} {what}: {x} vs {y}");
-            };
-            check("deck_w_max", a.deck_w_max, b.deck_w_max, 0.005);
-            for k in 0..3 {
-                check("span_w_max", a.span_w_max[k], b.span_w_max[k], 0.005);
-                check("span_m_max", a.span_m_max[k], b.span_m_max[k], 0.005);
-                check("span_m_min", a.span_m_min[k], b.span_m_min[k], 0.005);
-                check("span_v_max", a.span_v_max[k], b.span_v_max[k], 0.02);
-            }
-            for j in [0, 3] {
-                check(
-                    "support_rotation_max",
-                    a.support_rotation_max[j],
-                    b.support_rotation_max[j],
-                    0.005,
-                );
-            }
-            check("car_a_max", a.car_a_max, b.car_a_max, 0.01);
-            check(
-                "train_car_a_max",
-                a.train_car_a_max,
-                b.train_car_a_max,
-                0.01,
-            );
-            check(
-                "contact_force_min",
-                a.contact_force_min,
-                b.contact_force_min,
-                0.01,
-            );
-            check(
-                "contact_force_max",
-                a.contact_force_max,
-                b.contact_force_max,
-                0.01,
-            );
+            let case = format!("{roughness:?} ");
+            deck_effects_agree(&case, &a, &b);
+            agrees(&case, "car_a_max", a.car_a_max, b.car_a_max, 0.01);
+            let (x, y) = (a.train_car_a_max, b.train_car_a_max);
+            agrees(&case, "train_car_a_max", x, y, 0.01);
+            let (x, y) = (a.contact_force_min, b.contact_force_min);
+            agrees(&case, "contact_force_min", x, y, 0.01);
+            let (x, y) = (a.contact_force_max, b.contact_force_max);
+            agrees(&case, "contact_force_max", x, y, 0.01);
         }
     }
 
+    /// The modal state travels with the rest: saved, restored into a fresh system and run on,
+    /// the deck in its modes continues bit for bit; a state without it is refused.
     #[test]
     fn the_modal_state_is_saved_and_restored() {
         for vehicle_model in [VehicleModel::MovingForce, VehicleModel::Car10Dof] {
