@@ -120,14 +120,29 @@ pub fn run(
         .sum::<f64>()
         + 0.0;
     let wall: f64 = responses().map(|r| r.wall).sum::<f64>() + 0.0;
+    // Per Newmark step too: what the progress bar's `STEP_WEIGHT` is calibrated from.
+    let steps: f64 = responses().map(|r| r.steps).sum::<f64>() + 0.0;
+    let timed_steps: f64 = responses()
+        .filter(|r| r.cpu.is_finite())
+        .map(|r| r.steps)
+        .sum::<f64>()
+        + 0.0;
     // A worker's CPU time does not come back from a cluster.
     let per_crossing = match &runner.backend {
         Backend::Threads { .. } => format!(
-            "{:.2} s of a worker's CPU, {:.2} s of its wall time",
+            "{:.2} s of a worker's CPU, {:.2} s of its wall time; {:.2} M Newmark steps, {:.1} µs \
+             of CPU a step",
             cpu / filed,
-            wall / filed
+            wall / filed,
+            steps / 1e6,
+            cpu / timed_steps.max(1.0) * 1e6
         ),
-        Backend::Dask { .. } => format!("{:.2} s of a worker's wall time", wall / filed),
+        Backend::Dask { .. } => format!(
+            "{:.2} s of a worker's wall time; {:.2} M Newmark steps, {:.1} µs of wall time a step",
+            wall / filed,
+            steps / 1e6,
+            wall / steps.max(1.0) * 1e6
+        ),
     };
     progress.println(&format!(
         "assess: {runs} crossings in {runs_wall:.1} s wall; per crossing {per_crossing}"

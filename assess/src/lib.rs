@@ -187,6 +187,8 @@ pub struct Response {
     pub wall: f64,
     /// CPU time of the run's worker thread [s] (NaN where unknown).
     pub cpu: f64,
+    /// Newmark steps of the run (its stop time over its step; 0 until the run is timed).
+    pub steps: f64,
 }
 
 /// Everything assessed for one bridge.
@@ -371,10 +373,11 @@ pub fn job(
 
 /// What a Newmark step of the assessment's runs (axles on the deck alone, a few hundred
 /// unknowns) costs against one of the study's ballasted model, which the progress bar counts
-/// in: measured from a whole `scripts/wouri` (2026-12-15), the study's 115 µs of CPU a step
-/// (7.67 M steps in 440 s on 2 workers) against the assessment's ~38 µs (0.29 s a crossing of
-/// ~7700 steps on average). Only the bar's estimate of the time left depends on it.
-const STEP_WEIGHT: f64 = 1.0 / 3.0;
+/// in. Measured 2026-12-22 on the Wouri bridges: the study's 147 µs of CPU a step (7.67 M
+/// steps in 1128 s of CPU, runs.csv and timing.csv of a whole `scripts/wouri`) against the
+/// assessment's 31.2 µs (every train and variant at 60, 150 and 250 km/h: 3.83 M steps; the
+/// `assess:` line prints it). Only the bar's estimate of the time left depends on it.
+const STEP_WEIGHT: f64 = 0.21;
 
 /// The work the refinement, the histories and the convergence run add to the coarse sweep's
 /// (1886 crossings against 1512 for the Wouri bridges), reserved on the progress bar ahead.
@@ -419,6 +422,7 @@ pub fn reduce(
         span_v: Vec::new(),
         wall: 0.0,
         cpu: f64::NAN,
+        steps: 0.0,
     };
     if av.load_effects {
         for j in 1..=n_spans + 1 {
@@ -495,7 +499,7 @@ fn run_batch(
         })
         .collect();
     progress.plan(&jobs);
-    let setup: Vec<(usize, f64, f64, bool)> = wanted
+    let setup: Vec<(usize, f64, f64, f64, bool)> = wanted
         .iter()
         .map(|&(b, t, _)| {
             let a = &assessments[b];
@@ -503,6 +507,7 @@ fn run_batch(
                 a.bridge.spans.len(),
                 a.cutoff,
                 a.model.step,
+                a.model.dt,
                 a.trains[t].train.cars,
             )
         })
@@ -510,11 +515,12 @@ fn run_batch(
     let results = runner.run_reduced(&jobs, progress, |job, output| {
         // The jobs are in `wanted`'s order; find this one's set-up by its label.
         let i = jobs.iter().position(|j| std::ptr::eq(j, job)).unwrap_or(0);
-        let (n, cutoff, step, cars) = setup[i];
+        let (n, cutoff, step, dt, cars) = setup[i];
         let speed = wanted[i].2;
         reduce(&output.result, speed, n, cutoff, step, av, cars).map(|mut r| {
             r.wall = output.wall.as_secs_f64();
             r.cpu = output.cpu.map_or(f64::NAN, |c| c.as_secs_f64());
+            r.steps = (job.stop_time / dt).round();
             r
         })
     })?;
