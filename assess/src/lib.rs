@@ -603,14 +603,63 @@ impl SpeedPlan {
 /// Every bridge with every train before any run: the deck's frequencies, the model of the
 /// runs, Φ, the static responses; the bridges (and their variants) on every core at once,
 /// each one's work in the same order as alone, so the results do not depend on the cores.
+/// The statics read the deck's geometry and stiffness, never its mass: the variants that
+/// differ from another in mass alone (the nominal deck and its mass bounds) share them, the
+/// same numbers computed once.
 fn prepare(
     bridges: &[Bridge],
     trains: &[Train],
     plan: &SpeedPlan,
 ) -> anyhow::Result<Vec<BridgeAssessment>> {
-    parallel_map(bridges, |bridge| prepare_bridge(bridge, trains, plan))
+    // Every variant's frequencies first, so that a deck no bridge has is refused before any
+    // static work.
+    let runs = parallel_map(bridges, |bridge| {
+        let (frequencies, cutoff, model) = model_of_runs(bridge)?;
+        plausible_frequency(bridge, &frequencies)?;
+        anyhow::Ok((frequencies, cutoff, model))
+    })
+    .into_iter()
+    .collect::<anyhow::Result<Vec<_>>>()?;
+    let massless = |b: &Bridge| Bridge {
+        mass: 0.0,
+        variant: bridge::Variant::Nominal,
+        ..b.clone()
+    };
+    let mut distinct: Vec<Bridge> = Vec::new();
+    let of: Vec<usize> = bridges
+        .iter()
+        .map(|b| {
+            let key = massless(b);
+            distinct.iter().position(|d| *d == key).unwrap_or_else(|| {
+                distinct.push(key);
+                distinct.len() - 1
+            })
+        })
+        .collect();
+    let statics = parallel_map(&distinct, |bridge| BridgeStatics::of(bridge, trains))
         .into_iter()
-        .collect()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(bridges
+        .iter()
+        .zip(runs)
+        .zip(of)
+        .map(|((bridge, (frequencies, cutoff, model)), k)| {
+            let st = &statics[k];
+            BridgeAssessment {
+                bridge: bridge.clone(),
+                frequencies,
+                cutoff,
+                model,
+                l_phi: st.l_phi.clone(),
+                phi: st.phi.clone(),
+                trains: st.trains.clone(),
+                lm71_phi: st.lm71_phi.clone(),
+                design_effects: st.design_effects.clone(),
+                convergence: None,
+                trial: plan.only.clone(),
+            }
+        })
+        .collect())
 }
 
 /// `f` of every item, in the items' order, computed on every core (scoped threads taking the
@@ -645,67 +694,66 @@ fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Ve
     done.into_iter().map(|d| d.1).collect()
 }
 
-/// [`prepare`] of one bridge.
-fn prepare_bridge(
-    bridge: &Bridge,
-    trains: &[Train],
-    plan: &SpeedPlan,
-) -> anyhow::Result<BridgeAssessment> {
-    let (frequencies, cutoff, model) = model_of_runs(bridge)?;
-    plausible_frequency(bridge, &frequencies)?;
-    let girder = Girder::new(
-        &bridge.spans,
-        bridge.ei(),
-        bridge.continuous,
-        STATIC_ELEMENT,
-    );
-    let l_phi: Vec<f64> = (0..bridge.spans.len())
-        .map(|k| clauses::determinant_length(bridge, k))
-        .collect();
-    let phi: Vec<f64> = l_phi
-        .iter()
-        .map(|&l| clauses::phi(bridge.maintenance, l))
-        .collect();
-    // A2.4.4.3.2(3): LM71 × Φ, α = 1; the governing Φ of the spans.
-    let phi_max = phi.iter().copied().fold(1.0, f64::max);
-    let lm71_phi = girder.lm71_span_maxima(phi_max);
-    plausible_lm71_deflection(bridge, &lm71_phi)?;
-    let design_effects = design_effects(&girder, bridge, &phi);
-    let sections = Girder::meshed_as_fmu(
-        &bridge.spans,
-        bridge.ei(),
-        bridge.continuous,
-        bridge.element_length,
-    );
-    let trains = trains
-        .iter()
-        .map(|train| {
-            let static_effects = girder.span_effects(&train.axles, STATIC_STEP);
-            TrainResult {
-                train: train.clone(),
-                // The same solves as the effects' (`Girder::span_envelope` alone gives the
-                // same numbers).
-                static_span_w: static_effects.iter().map(|e| e.deflection).collect(),
-                static_effects,
-                section_effects: sections.section_effects(&train.axles, STATIC_STEP),
-                responses: Vec::new(),
-                failed: Vec::new(),
-            }
+/// What [`prepare`] computes of a bridge without its mass: Φ, the LM71 and design-load
+/// effects, every train's static effects (each train's `responses` and `failed` empty).
+struct BridgeStatics {
+    l_phi: Vec<f64>,
+    phi: Vec<f64>,
+    lm71_phi: Vec<f64>,
+    design_effects: Vec<DesignEffects>,
+    trains: Vec<TrainResult>,
+}
+
+impl BridgeStatics {
+    fn of(bridge: &Bridge, trains: &[Train]) -> anyhow::Result<BridgeStatics> {
+        let girder = Girder::new(
+            &bridge.spans,
+            bridge.ei(),
+            bridge.continuous,
+            STATIC_ELEMENT,
+        );
+        let l_phi: Vec<f64> = (0..bridge.spans.len())
+            .map(|k| clauses::determinant_length(bridge, k))
+            .collect();
+        let phi: Vec<f64> = l_phi
+            .iter()
+            .map(|&l| clauses::phi(bridge.maintenance, l))
+            .collect();
+        // A2.4.4.3.2(3): LM71 × Φ, α = 1; the governing Φ of the spans.
+        let phi_max = phi.iter().copied().fold(1.0, f64::max);
+        let lm71_phi = girder.lm71_span_maxima(phi_max);
+        plausible_lm71_deflection(bridge, &lm71_phi)?;
+        let design_effects = design_effects(&girder, bridge, &phi);
+        let sections = Girder::meshed_as_fmu(
+            &bridge.spans,
+            bridge.ei(),
+            bridge.continuous,
+            bridge.element_length,
+        );
+        let trains = trains
+            .iter()
+            .map(|train| {
+                let static_effects = girder.span_effects(&train.axles, STATIC_STEP);
+                TrainResult {
+                    train: train.clone(),
+                    // The same solves as the effects' (`Girder::span_envelope` alone gives the
+                    // same numbers).
+                    static_span_w: static_effects.iter().map(|e| e.deflection).collect(),
+                    static_effects,
+                    section_effects: sections.section_effects(&train.axles, STATIC_STEP),
+                    responses: Vec::new(),
+                    failed: Vec::new(),
+                }
+            })
+            .collect();
+        Ok(BridgeStatics {
+            l_phi,
+            phi,
+            lm71_phi,
+            design_effects,
+            trains,
         })
-        .collect();
-    Ok(BridgeAssessment {
-        bridge: bridge.clone(),
-        frequencies,
-        cutoff,
-        model,
-        l_phi,
-        phi,
-        trains,
-        lm71_phi,
-        design_effects,
-        convergence: None,
-        trial: plan.only.clone(),
-    })
+    }
 }
 
 /// The static design load's effects of one span (Φ × α × LM71 or SW/0).
@@ -1214,5 +1262,45 @@ mod tests {
         assert_eq!(peaks(&[(40.0, 1.0), (45.0, 2.0)], 1), vec![45.0]);
         assert_eq!(best_near(&curve, 50.0, 5.0), 55.0);
         assert_eq!(best_near(&curve, 50.0, 2.0), 50.0);
+    }
+    /// The variants that differ in mass alone share their statics: the shared numbers are, to
+    /// the bit, what each variant's own computation gives (the statics do not read the mass),
+    /// while each variant keeps its own frequencies, f1 ∝ 1/√m; the stiffness bound gets its
+    /// own statics, its LM71 deflection E/E_lower times the nominal's (linear elasticity).
+    #[test]
+    fn mass_variants_share_the_statics_the_stiffness_bound_has_its_own() {
+        let text = "name = \"pair\"\ntitle = \"two 20 m spans\"\nspans = [20, 20]\n\
+                    continuous = true\nE = 3.5e10\nI = 1.2\nmass = 15000\n\
+                    deck_type = \"prestressed_concrete\"\ntrack = \"ballasted\"\n\
+                    line_speed = 160\nmaintenance = \"careful\"\ncomfort = \"very_good\"\n\
+                    element_length = 2.0\nmass_lower = 12000\nmass_upper = 18000\n\
+                    E_lower = 3.0e10\n";
+        let bridge = Bridge::from_text(text, std::path::Path::new("pair.toml")).expect("bridge");
+        let variants = bridge.variants();
+        assert_eq!(variants.len(), 4);
+        let trains = train::resolve(&["hslm_a1".to_string()]).expect("train");
+        let plan = SpeedPlan {
+            top_speed: 0.0,
+            only: Some(vec![100.0]),
+            refine: false,
+        };
+        let prepared = prepare(&variants, &trains, &plan).expect("prepare");
+        let nominal = &prepared[0];
+        for (v, a) in variants.iter().zip(&prepared).skip(1).take(2) {
+            let own = BridgeStatics::of(v, &trains).expect("statics");
+            assert_eq!(a.lm71_phi, own.lm71_phi);
+            assert_eq!(a.design_effects, own.design_effects);
+            assert_eq!(a.trains[0].static_effects, own.trains[0].static_effects);
+            assert_eq!(a.trains[0].section_effects, own.trains[0].section_effects);
+            let ratio = a.frequencies[0] / nominal.frequencies[0];
+            let want = (bridge.mass / v.mass).sqrt();
+            assert!((ratio - want).abs() < 1e-9 * want, "{ratio} vs {want}");
+        }
+        let stiff = &prepared[3];
+        assert_eq!(stiff.bridge.variant, bridge::Variant::ELower);
+        for (w, w0) in stiff.lm71_phi.iter().zip(&nominal.lm71_phi) {
+            let want = w0 * 3.5e10 / 3.0e10;
+            assert!((w - want).abs() < 1e-12 * want, "{w} vs {want}");
+        }
     }
 }
