@@ -376,7 +376,8 @@ pub fn job(
 /// in. Measured 2026-12-22 on the Wouri bridges: the study's 147 µs of CPU a step (7.67 M
 /// steps in 1128 s of CPU, runs.csv and timing.csv of a whole `scripts/wouri`) against the
 /// assessment's 31.2 µs (every train and variant at 60, 150 and 250 km/h: 3.83 M steps; the
-/// `assess:` line prints it). Only the bar's estimate of the time left depends on it.
+/// `assess:` line prints it); a whole fresh-clone `scripts/wouri` the same day gave 32.4 against
+/// 162 µs, 0.20. Only the bar's estimate of the time left depends on it.
 const STEP_WEIGHT: f64 = 0.21;
 
 /// The work the refinement, the histories and the convergence run add to the coarse sweep's
