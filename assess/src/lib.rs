@@ -621,20 +621,26 @@ fn prepare(
     })
     .into_iter()
     .collect::<anyhow::Result<Vec<_>>>()?;
-    let massless = |b: &Bridge| Bridge {
-        mass: 0.0,
-        variant: bridge::Variant::Nominal,
-        ..b.clone()
+    // Each bridge takes the statics of the first of them whose deck differs from its own in
+    // mass alone (itself, where none before it does).
+    let same_but_mass = |a: &Bridge, b: &Bridge| {
+        *a == Bridge {
+            mass: a.mass,
+            variant: a.variant,
+            ..b.clone()
+        }
     };
-    let mut distinct: Vec<Bridge> = Vec::new();
+    let mut distinct: Vec<&Bridge> = Vec::new();
     let of: Vec<usize> = bridges
         .iter()
         .map(|b| {
-            let key = massless(b);
-            distinct.iter().position(|d| *d == key).unwrap_or_else(|| {
-                distinct.push(key);
-                distinct.len() - 1
-            })
+            distinct
+                .iter()
+                .position(|d| same_but_mass(d, b))
+                .unwrap_or_else(|| {
+                    distinct.push(b);
+                    distinct.len() - 1
+                })
         })
         .collect();
     let statics = parallel_map(&distinct, |bridge| BridgeStatics::of(bridge, trains))
@@ -1264,6 +1270,7 @@ mod tests {
         assert_eq!(best_near(&curve, 50.0, 5.0), 55.0);
         assert_eq!(best_near(&curve, 50.0, 2.0), 50.0);
     }
+
     /// The variants that differ in mass alone share their statics: the shared numbers are, to
     /// the bit, what each variant's own computation gives (the statics do not read the mass),
     /// while each variant keeps its own frequencies, f1 ∝ 1/√m; the stiffness bound gets its
