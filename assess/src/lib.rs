@@ -380,9 +380,11 @@ pub fn job(
 /// 162 µs, 0.20. Only the bar's estimate of the time left depends on it.
 const STEP_WEIGHT: f64 = 0.21;
 
-/// The work the refinement, the histories and the convergence run add to the coarse sweep's
-/// (1886 crossings against 1512 for the Wouri bridges), reserved on the progress bar ahead.
-const REFINEMENT_SHARE: f64 = 0.25;
+/// The work the refinement, the histories and the convergence run add to the coarse sweep's,
+/// in Newmark steps, reserved on the progress bar ahead. Measured 2026-12-22 on `scripts/wouri`
+/// (both Wouri bridges with their bounds, every train): the coarse sweep's 6048 crossings plan
+/// 58.99 M steps, the whole assessment's 8175 ran 72.06 M (the `assess:` line), 0.222 more.
+const REFINEMENT_SHARE: f64 = 0.22;
 
 fn column<'a>(result: &'a SimulationResult, name: &str) -> Result<&'a [f64], String> {
     match result.column(name).map(|c| &c.data) {
