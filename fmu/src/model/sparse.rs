@@ -265,11 +265,86 @@ struct UnitFactor {
     /// consecutive ones (a dense block, as the modal damping's on the deck makes), else
     /// `u32::MAX`: those columns go through contiguous, vectorised loops.
     run: Vec<u32>,
+    /// The same factor as a narrow band, where it is one (the whole passes then use it).
+    band: Option<Band>,
 }
 
 /// Rows a column needs in one consecutive run to take the dense loops. A banded factor's
 /// columns (~6 values) stay far below it, so their passes keep their arithmetic.
 const DENSE_RUN: usize = 32;
+
+/// Half-width of the narrow band [`Band`] holds: a beam's two DOFs a node give columns whose
+/// rows lie at most 4 below the diagonal (the deck's stiffness, whose solve is the modal
+/// deck's static correction in every step of an assessment crossing).
+const BAND: usize = 4;
+
+/// U again, when every column's rows lie within `BAND` below its diagonal: column j's entry at
+/// row j + o in `l[j][o - 1]`, and whether there is one in `present[j][o - 1]`. The whole passes
+/// then carry the band's values from one column to the next in registers. In the general
+/// passes each link of the chain (the parent's value, final only once its child has scattered
+/// into it) is a store and a load; here it is one multiply and one subtraction. The same
+/// operations on the same values in the same order: the same bits.
+struct Band {
+    l: Vec<[f64; BAND]>,
+    present: Vec<[bool; BAND]>,
+}
+
+impl Band {
+    /// The band of the columns `column(j)` (rows, values), or None if a row lies outside it.
+    fn of<'a>(n: usize, column: impl Fn(usize) -> (&'a [u32], &'a [f64])) -> Option<Band> {
+        let mut band = Band {
+            l: vec![[0.0; BAND]; n],
+            present: vec![[false; BAND]; n],
+        };
+        for j in 0..n {
+            let (rows, vals) = column(j);
+            for (&r, &v) in rows.iter().zip(vals) {
+                let o = (r as usize).checked_sub(j + 1).filter(|&o| o < BAND)?;
+                band.l[j][o] = v;
+                band.present[j][o] = true;
+            }
+        }
+        Some(band)
+    }
+
+    /// y ← U⁻¹ y: for j ascending, y_r −= U_rj y_j on the rows r of column j (`scatter`'s
+    /// arithmetic). `w` holds y_j … y_{j+3} as the pass reaches j; y_{j+4}, which no column
+    /// before j touches, is read as it enters.
+    fn forward(&self, y: &mut [f64]) {
+        let n = y.len();
+        let at = |y: &[f64], i: usize| if i < n { y[i] } else { 0.0 };
+        let mut w = [at(y, 0), at(y, 1), at(y, 2), at(y, 3)];
+        for j in 0..n {
+            let t_j = w[0];
+            y[j] = t_j;
+            let (l, p) = (&self.l[j], &self.present[j]);
+            let mut w4 = at(y, j + 4);
+            let sub = |x: f64, o: usize| if p[o] { x - l[o] * t_j } else { x };
+            w[1] = sub(w[1], 0);
+            w[2] = sub(w[2], 1);
+            w[3] = sub(w[3], 2);
+            w4 = sub(w4, 3);
+            w = [w[1], w[2], w[3], w4];
+        }
+    }
+
+    /// y ← U⁻ᵀ D⁻¹ y: for j descending, x_j = y_j / D_j − Σ U_rj x_r over the rows r of column j
+    /// from the last to the first (`back_value`'s order). `w` holds x_{j+1} … x_{j+4}.
+    fn back(&self, inv_diag: &[f64], y: &mut [f64]) {
+        let mut w = [0.0; BAND];
+        for j in (0..y.len()).rev() {
+            let (l, p) = (&self.l[j], &self.present[j]);
+            let mut acc = y[j] * inv_diag[j];
+            for o in (0..BAND).rev() {
+                if p[o] {
+                    acc -= l[o] * w[o];
+                }
+            }
+            y[j] = acc;
+            w = [acc, w[0], w[1], w[2]];
+        }
+    }
+}
 
 impl UnitFactor {
     fn n(&self) -> usize {
@@ -435,6 +510,10 @@ impl CompactFactor {
                 }
             })
             .collect();
+        let band = Band::of(n, |j| {
+            let (s, e) = (col_ptr[j] as usize, col_ptr[j + 1] as usize);
+            (&row_idx[s..e], &val[s..e])
+        });
         Ok(CompactFactor {
             u: UnitFactor {
                 col_ptr,
@@ -442,6 +521,7 @@ impl CompactFactor {
                 val,
                 inv_diag,
                 run,
+                band,
             },
             perm,
             perm_inv,
@@ -456,6 +536,10 @@ impl CompactFactor {
             *m = b[p as usize];
         }
         let (u, y) = (&self.u, &mut self.mid);
+        if let Some(band) = &u.band {
+            band.forward(y);
+            return;
+        }
         for j in 0..y.len() {
             // SAFETY: mid has length n.
             unsafe { u.scatter(j, y[j], y) };
@@ -465,9 +549,14 @@ impl CompactFactor {
     /// b ← Pᵀ U⁻ᵀ D⁻¹ mid.
     fn back(&mut self, b: &mut [f64]) {
         let (u, y) = (&self.u, &mut self.mid);
-        for j in (0..y.len()).rev() {
-            // SAFETY: mid has length n.
-            y[j] = unsafe { u.back_value(j, y[j], y) };
+        match &u.band {
+            Some(band) => band.back(&u.inv_diag, y),
+            None => {
+                for j in (0..y.len()).rev() {
+                    // SAFETY: mid has length n.
+                    y[j] = unsafe { u.back_value(j, y[j], y) };
+                }
+            }
         }
         for (&m, &p) in self.mid.iter().zip(&self.perm) {
             b[p as usize] = m;
@@ -838,6 +927,51 @@ mod tests {
         }
         let paths: Vec<Path> = (0..n).map(|d| chol.forward_path(d)).collect();
         inverse_entries_match_faer(&mut chol, &paths, [0, band - 1, band, n - 1]);
+    }
+
+    /// A continuous beam's stiffness (two DOFs a node, pinned at three supports), as the modal
+    /// deck factors for its static correction: its factor is a narrow band, whose passes give
+    /// the general passes' bits and faer's solution; a grid's factor is no band.
+    #[test]
+    fn a_beams_factor_takes_the_band_passes_with_the_general_passes_bits() {
+        let elements = 60;
+        let n_nodes = elements + 1;
+        // Node i: w at 2i, θ at 2i + 1; w held at the ends and at the middle support.
+        let held = [0, elements / 2, elements];
+        let mut dof = vec![None; 2 * n_nodes];
+        let mut n = 0;
+        for (k, d) in dof.iter_mut().enumerate() {
+            if !(k % 2 == 0 && held.contains(&(k / 2))) {
+                *d = Some(n);
+                n += 1;
+            }
+        }
+        let mut a = Assembly::new(n);
+        for e in 0..elements {
+            // Unequal lengths and stiffnesses, so that no two columns are alike.
+            let l = 2.0 + 0.05 * e as f64;
+            let ei = 3.0e9 * (1.0 + 0.1 * (e as f64).sin());
+            let dofs = [dof[2 * e], dof[2 * e + 1], dof[2 * e + 2], dof[2 * e + 3]];
+            a.add_block(&dofs, &crate::model::beam::stiffness(ei, l), 1.0);
+        }
+        let mut chol = Cholesky::new(&a.to_csr()).unwrap();
+        assert!(chol.factor.u.band.is_some(), "a beam's factor is a band");
+        let b: Vec<f64> = (0..n).map(|i| 1e3 * (0.7 * i as f64).cos()).collect();
+        let mut banded = b.clone();
+        chol.solve_in_place(&mut banded);
+        let mut faer = b.clone();
+        chol.solve_with_faer(&mut faer);
+        let band = chol.factor.u.band.take();
+        let mut general = b.clone();
+        chol.solve_in_place(&mut general);
+        chol.factor.u.band = band;
+        let scale = faer.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for i in 0..n {
+            assert_eq!(banded[i].to_bits(), general[i].to_bits(), "unknown {i}");
+            assert!((banded[i] - faer[i]).abs() <= 1e-12 * scale, "unknown {i}");
+        }
+        let grid = Cholesky::new(&grid_laplacian(12).to_csr()).unwrap();
+        assert!(grid.factor.u.band.is_none(), "a grid's factor is no band");
     }
 
     /// Every entry A⁻¹(d, e), for each column e given, from the forward paths equals faer's
