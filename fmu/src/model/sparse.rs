@@ -290,14 +290,15 @@ struct Band {
 }
 
 impl Band {
-    /// The band of the columns `column(j)` (rows, values), or None if a row lies outside it.
-    fn of<'a>(n: usize, column: impl Fn(usize) -> (&'a [u32], &'a [f64])) -> Option<Band> {
+    /// The band of `u`'s columns, or None if a row lies outside it.
+    fn of(u: &UnitFactor) -> Option<Band> {
+        let n = u.n();
         let mut band = Band {
             l: vec![[0.0; BAND]; n],
             present: vec![[false; BAND]; n],
         };
         for j in 0..n {
-            let (rows, vals) = column(j);
+            let (rows, vals) = u.column(j);
             for (&r, &v) in rows.iter().zip(vals) {
                 let o = (r as usize).checked_sub(j + 1).filter(|&o| o < BAND)?;
                 band.l[j][o] = v;
@@ -510,19 +511,17 @@ impl CompactFactor {
                 }
             })
             .collect();
-        let band = Band::of(n, |j| {
-            let (s, e) = (col_ptr[j] as usize, col_ptr[j + 1] as usize);
-            (&row_idx[s..e], &val[s..e])
-        });
+        let mut u = UnitFactor {
+            col_ptr,
+            row_idx,
+            val,
+            inv_diag,
+            run,
+            band: None,
+        };
+        u.band = Band::of(&u);
         Ok(CompactFactor {
-            u: UnitFactor {
-                col_ptr,
-                row_idx,
-                val,
-                inv_diag,
-                run,
-                band,
-            },
+            u,
             perm,
             perm_inv,
             mid: vec![0.0; n],
