@@ -34,7 +34,7 @@ pub struct ModalDeck {
     damping: Vec<f64>,
     /// The deck's stiffness factored, for the static part of the modes left out.
     stiffness: Cholesky,
-    /// The products with Φ in 256-bit registers (`Products`), chosen once at run time.
+    /// The products with Φ in 256- or 512-bit registers (`Products`), chosen once at run time.
     products: Products,
     /// Scratch of the modes' size: the modal loads, then the static correction's weights.
     p: Vec<f64>,
@@ -356,29 +356,49 @@ impl ModalDamping {
 /// whatever the register width: `expand` sums every row over the modes one after the other
 /// (the vector lanes are rows), `project` every mode over the rows in eight interleaved
 /// partial sums. Where the CPU has FMA (x86-64 since 2013) each multiply-add is fused, in
-/// 256-bit registers; elsewhere it is a multiply then an add. The two round differently in
+/// 256-bit registers, or in 512-bit ones where it has AVX-512F (twice the multiply-adds a
+/// cycle on CPUs with full-width units, the same bits: only more rows and modes are in flight
+/// at once); elsewhere it is a multiply then an add. Fused and unfused round differently in
 /// the last bits, as faer's eigensolver (which gives Φ) already does between CPUs.
-#[derive(Clone, Copy)]
-struct Products {
-    fused: bool,
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Products {
+    Separate,
+    Fused256,
+    Fused512,
 }
 
 /// Rows of `expand` summed together in registers: 16 rows × 2 products are eight 256-bit
-/// accumulators, enough independent sums to hide the latency of an add.
+/// accumulators (32 rows, eight 512-bit ones), enough independent sums to hide the latency
+/// of an add.
 const ROWS: usize = 16;
-/// Partial sums of each of `project`'s dot products (two 256-bit registers).
+const ROWS_512: usize = 32;
+/// Partial sums of each of `project`'s dot products (two 256-bit registers, one 512-bit).
 const LANES: usize = 8;
-/// Modes `project` takes at once, so that each stretch of f is loaded once for all four.
+/// Modes `project` takes at once, so that each stretch of f is loaded once for all of them
+/// (four modes: eight 256-bit accumulators; eight: eight 512-bit ones).
 const MODES: usize = 4;
+const MODES_512: usize = 8;
 
 impl Products {
     fn detect() -> Products {
         #[cfg(target_arch = "x86_64")]
-        let fused = std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma");
-        #[cfg(not(target_arch = "x86_64"))]
-        let fused = false;
-        Products { fused }
+        {
+            let fma = std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma");
+            if fma && std::arch::is_x86_feature_detected!("avx512f") {
+                return Products::Fused512;
+            }
+            if fma {
+                return Products::Fused256;
+            }
+        }
+        Products::Separate
+    }
+
+    /// Whether the multiply-adds are fused (one rounding each).
+    #[cfg(test)]
+    fn fused(self) -> bool {
+        self != Products::Separate
     }
 
     /// p_j = φ_jᵀ f, over the stretch of f that is not zero (the DOFs under the axles).
@@ -386,24 +406,29 @@ impl Products {
         let f = &f[..n];
         let lo = f.iter().position(|&v| v != 0.0).unwrap_or(n);
         let hi = f.iter().rposition(|&v| v != 0.0).map_or(lo, |i| i + 1);
-        #[cfg(target_arch = "x86_64")]
-        if self.fused {
+        let f = &f[lo..hi];
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `detect` found AVX2, FMA and AVX-512F on this CPU, all `project_512` needs.
+            Products::Fused512 => unsafe { project_512(phi, n, f, lo, p) },
+            #[cfg(target_arch = "x86_64")]
             // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `project_fma` needs.
-            unsafe { project_fma(phi, n, &f[lo..hi], lo, p) };
-            return;
+            Products::Fused256 => unsafe { project_fma(phi, n, f, lo, p) },
+            _ => project_body::<Separate, MODES>(phi, n, f, lo, p),
         }
-        project_body::<Separate>(phi, n, &f[lo..hi], lo, p);
     }
 
     /// y[k] = Φ z[k] on every row, for each k.
     fn expand<const K: usize>(self, phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
-        #[cfg(target_arch = "x86_64")]
-        if self.fused {
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `detect` found AVX2, FMA and AVX-512F on this CPU, all `expand_512` needs.
+            Products::Fused512 => unsafe { expand_512(phi, n, z, y) },
+            #[cfg(target_arch = "x86_64")]
             // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `expand_fma` needs.
-            unsafe { expand_fma(phi, n, z, y) };
-            return;
+            Products::Fused256 => unsafe { expand_fma(phi, n, z, y) },
+            _ => expand_body::<Separate, K, ROWS>(phi, n, z, y),
         }
-        expand_body::<Separate, K>(phi, n, z, y);
     }
 }
 
@@ -432,18 +457,37 @@ impl MulAdd for Separate {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn project_fma(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
-    project_body::<Fused>(phi, n, f, lo, p);
+    project_body::<Fused, MODES>(phi, n, f, lo, p);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn expand_fma<const K: usize>(phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
-    expand_body::<Fused, K>(phi, n, z, y);
+    expand_body::<Fused, K, ROWS>(phi, n, z, y);
 }
 
-/// p_j = Σ_i φ_j(lo + i) f_i for every mode j, `MODES` modes at a time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f")]
+fn project_512(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
+    project_body::<Fused, MODES_512>(phi, n, f, lo, p);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f")]
+fn expand_512<const K: usize>(phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
+    expand_body::<Fused, K, ROWS_512>(phi, n, z, y);
+}
+
+/// p_j = Σ_i φ_j(lo + i) f_i for every mode j, `G` modes at a time; each in `LANES` partial
+/// sums combined in one fixed order, so `G` does not change a bit.
 #[inline(always)]
-fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut [f64]) {
+fn project_body<M: MulAdd, const G: usize>(
+    phi: &[f64],
+    n: usize,
+    f: &[f64],
+    lo: usize,
+    p: &mut [f64],
+) {
     let len = f.len();
     let full = len - len % LANES;
     let column = |j: usize| &phi[j * n + lo..j * n + lo + len];
@@ -452,9 +496,9 @@ fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut 
         ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7])) + tail
     };
     let mut j = 0;
-    while j + MODES <= p.len() {
-        let cols: [&[f64]; MODES] = std::array::from_fn(|c| column(j + c));
-        let mut acc = [[0.0; LANES]; MODES];
+    while j + G <= p.len() {
+        let cols: [&[f64]; G] = std::array::from_fn(|c| column(j + c));
+        let mut acc = [[0.0; LANES]; G];
         for i in (0..full).step_by(LANES) {
             let g = &f[i..i + LANES];
             for (acc, col) in acc.iter_mut().zip(&cols) {
@@ -467,7 +511,7 @@ fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut 
         for (c, acc) in acc.iter().enumerate() {
             p[j + c] = finish(acc, cols[c]);
         }
-        j += MODES;
+        j += G;
     }
     for (j, pj) in p.iter_mut().enumerate().skip(j) {
         let col = column(j);
@@ -481,44 +525,66 @@ fn project_body<M: MulAdd>(phi: &[f64], n: usize, f: &[f64], lo: usize, p: &mut 
     }
 }
 
-/// y[k] = Φ z[k] for each k, `ROWS` rows at a time, each row summed over the modes in order.
+/// y[k] = Φ z[k] for each k, `B` rows at a time, each row summed over the modes in order.
 #[inline(always)]
-fn expand_body<M: MulAdd, const K: usize>(
+fn expand_body<M: MulAdd, const K: usize, const B: usize>(
     phi: &[f64],
     n: usize,
     z: [&[f64]; K],
     y: [&mut [f64]; K],
 ) {
-    let r = z.first().map_or(0, |z| z.len());
-    let mut i0 = 0;
     let mut y = y;
-    while i0 + ROWS <= n {
-        let mut s = [[0.0; ROWS]; K];
-        for j in 0..r {
-            let col = &phi[j * n + i0..j * n + i0 + ROWS];
-            for (s, z) in s.iter_mut().zip(&z) {
-                let c = z[j];
-                for k in 0..ROWS {
-                    s[k] = M::mul_add(col[k], c, s[k]);
-                }
-            }
-        }
-        for (y, s) in y.iter_mut().zip(&s) {
-            y[i0..i0 + ROWS].copy_from_slice(s);
-        }
-        i0 += ROWS;
+    let mut i0 = 0;
+    while i0 + B <= n {
+        expand_block::<M, K, B>(phi, n, &z, &mut y, i0);
+        i0 += B;
     }
-    // The last rows one at a time, each summed in the same order as above.
+    if i0 < n && n >= B {
+        // The last rows as the block ending at row n: the rows it shares with the one before
+        // come out the same, being the same sums in the same order.
+        expand_block::<M, K, B>(phi, n, &z, &mut y, n - B);
+        return;
+    }
+    // Fewer rows than a block: one at a time, each summed in the same order as above.
     for i in i0..n {
         let mut s = [0.0; K];
-        for j in 0..r {
+        for (j, phi_j) in phi
+            .chunks_exact(n)
+            .take(z.first().map_or(0, |z| z.len()))
+            .enumerate()
+        {
             for (s, z) in s.iter_mut().zip(&z) {
-                *s = M::mul_add(phi[j * n + i], z[j], *s);
+                *s = M::mul_add(phi_j[i], z[j], *s);
             }
         }
         for (y, s) in y.iter_mut().zip(s) {
             y[i] = s;
         }
+    }
+}
+
+/// Rows `i0 .. i0 + B` of `expand_body`'s products, summed in registers.
+#[inline(always)]
+fn expand_block<M: MulAdd, const K: usize, const B: usize>(
+    phi: &[f64],
+    n: usize,
+    z: &[&[f64]; K],
+    y: &mut [&mut [f64]; K],
+    i0: usize,
+) {
+    let r = z.first().map_or(0, |z| z.len());
+    let mut s = [[0.0; B]; K];
+    for j in 0..r {
+        let col = &phi[j * n + i0..j * n + i0 + B];
+        for (s, z) in s.iter_mut().zip(z) {
+            let c = z[j];
+            for k in 0..B {
+                s[k] = M::mul_add(col[k], c, s[k]);
+            }
+        }
+    }
+    for (y, s) in y.iter_mut().zip(&s) {
+        y[i0..i0 + B].copy_from_slice(s);
     }
 }
 
@@ -533,17 +599,42 @@ mod tests {
             .collect()
     }
 
-    /// Both kernels, on every row count around their blocks (so the last rows one at a time
-    /// too), against the products written out plainly: the unfused kernel's expansion is the
-    /// plain sum bit for bit (the same additions in the same order); its projection and the
-    /// fused kernel differ only by rounding.
+    /// Every kernel this CPU has, on every row count around their blocks (so the last rows
+    /// as an overlapping block and one at a time too), against the products written out
+    /// plainly: the unfused kernel's expansion is the plain sum bit for bit (the same
+    /// additions in the same order); its projection and the fused kernels differ only by
+    /// rounding; the 256- and 512-bit fused kernels agree to the last bit.
     #[test]
     fn products_equal_the_plain_sums() {
-        let fused = Products::detect();
-        for (n, r) in [(1, 1), (15, 3), (16, 4), (17, 5), (40, 9), (295, 102)] {
+        let mut kernels = vec![Products::Separate];
+        #[cfg(target_arch = "x86_64")]
+        {
+            let fma = std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma");
+            if fma {
+                kernels.push(Products::Fused256);
+            }
+            if fma && std::arch::is_x86_feature_detected!("avx512f") {
+                kernels.push(Products::Fused512);
+            }
+        }
+        assert_eq!(kernels.last(), Some(&Products::detect()));
+        let sizes = [
+            (1, 1),
+            (15, 3),
+            (16, 4),
+            (17, 5),
+            (31, 9),
+            (33, 11),
+            (40, 9),
+            (64, 13),
+            (295, 102),
+        ];
+        for (n, r) in sizes {
             let phi = matrix(n, r);
             let z0: Vec<f64> = (0..r).map(|j| (j as f64 * 0.37).cos()).collect();
             let z1: Vec<f64> = (0..r).map(|j| 1.0 / (1.0 + j as f64)).collect();
+            let z2: Vec<f64> = (0..r).map(|j| (j as f64 * 1.3).sin()).collect();
             let f: Vec<f64> = (0..n)
                 .map(|i| if i % 3 == 0 { 0.0 } else { i as f64 })
                 .collect();
@@ -556,28 +647,44 @@ mod tests {
                 .map(|j| (0..n).map(|i| phi[j * n + i] * f[i]).sum())
                 .collect();
             let scale = |v: &[f64]| v.iter().fold(1.0f64, |m, x| m.max(x.abs()));
-            for products in [Products { fused: false }, fused] {
+            let mut fused_results: Vec<[Vec<f64>; 4]> = Vec::new();
+            for &products in &kernels {
                 let (mut y0, mut y1) = (vec![0.0; n], vec![0.0; n]);
                 products.expand(&phi, n, [&z0, &z1], [&mut y0, &mut y1]);
+                let (mut v0, mut v1, mut v2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+                products.expand(&phi, n, [&z0, &z1, &z2], [&mut v0, &mut v1, &mut v2]);
+                assert_eq!((&v0, &v1), (&y0, &y1), "n {n}, r {r}: 2 or 3 at once");
                 let mut p = vec![0.0; r];
                 products.project(&phi, n, &f, &mut p);
                 for (got, want) in [
                     (&y0, plain_y(&z0)),
                     (&y1, plain_y(&z1)),
+                    (&v2, plain_y(&z2)),
                     (&p, plain_p.clone()),
                 ] {
                     let tol = 1e-13 * scale(&want) * (n.max(r) as f64);
                     for (g, w) in got.iter().zip(&want) {
-                        assert!((g - w).abs() <= tol, "n {n}, r {r}: {g} vs {w}");
+                        assert!(
+                            (g - w).abs() <= tol,
+                            "{products:?}, n {n}, r {r}: {g} vs {w}"
+                        );
                     }
                 }
-                if !products.fused {
+                if products.fused() {
+                    fused_results.push([y0, y1, v2, p]);
+                } else {
                     assert_eq!(
                         y0,
                         plain_y(&z0),
                         "n {n}, r {r}: the same sums in the same order"
                     );
                 }
+            }
+            if let [a, b] = &fused_results[..] {
+                assert_eq!(
+                    a, b,
+                    "n {n}, r {r}: 256- and 512-bit kernels, the same bits"
+                );
             }
         }
     }
