@@ -306,8 +306,8 @@ struct Model {
     mc_t: CsrPair,
     modal_damping: Option<ModalDamping>,
     midspans: Vec<ShapeVec>,
-    /// Each free deck y DOF with its span (spans beyond MAX_SPANS left out).
-    span_dofs: Vec<(usize, usize)>,
+    /// Per reported span (up to MAX_SPANS), the free deck y DOFs inside it.
+    span_dofs: Vec<Vec<usize>>,
     frequencies_hz: Vec<f64>,
     /// The deck elements of the reported spans, for the load effects.
     load_effects: LoadEffects,
@@ -331,8 +331,10 @@ struct ElementEffects {
     /// Index into the deck mesh.
     element: usize,
     span: usize,
-    k: [[f64; 4]; 4],
-    m: [[f64; 4]; 4],
+    /// K_e and M_e by columns (`k_cols[c][r]` = K_e[r][c]): the element forces are a sum of
+    /// columns, four rows at a time.
+    k_cols: [[f64; 4]; 4],
+    m_cols: [[f64; 4]; 4],
     /// Sleepers on this element: (index into the track's sleepers, the element's local shape
     /// functions under it, constrained DOFs included).
     sleepers: Vec<(usize, [f64; 4])>,
@@ -347,8 +349,8 @@ impl LoadEffects {
                 (span < MAX_SPANS).then(|| ElementEffects {
                     element: i,
                     span,
-                    k: beam::stiffness(deck.ei, e.l),
-                    m: beam::mass(deck.m, e.l),
+                    k_cols: transpose(beam::stiffness(deck.ei, e.l)),
+                    m_cols: transpose(beam::mass(deck.m, e.l)),
                     sleepers: Vec::new(),
                 })
             })
@@ -412,6 +414,7 @@ struct Hertz {
 }
 
 /// One axle at one instant: where it touches the track and what the track does there.
+#[derive(Default)]
 struct Contact {
     /// Shape functions at the contact and their x-derivatives (zero when the convective
     /// terms are off).
@@ -501,43 +504,59 @@ impl Model {
         t: f64,
         wheel: bool,
     ) -> Result<Contact, StepError> {
+        let mut c = Contact::default();
+        self.contact_into(x, speed, accel, t, wheel, &mut c)?;
+        Ok(c)
+    }
+
+    /// `contact`, written into `c` in place: a step sets one per axle, and moving the
+    /// 272-byte result into the scratch cost as much as computing it.
+    fn contact_into(
+        &self,
+        x: f64,
+        speed: f64,
+        accel: f64,
+        t: f64,
+        wheel: bool,
+        c: &mut Contact,
+    ) -> Result<(), StepError> {
+        let off_track = || StepError::OffTrack {
+            t,
+            x,
+            start: self.x_limit.0,
+            end: self.x_limit.1,
+        };
         if x < self.x_limit.0 || x > self.x_limit.1 {
-            return Err(StepError::OffTrack {
-                t,
-                x,
-                start: self.x_limit.0,
-                end: self.x_limit.1,
-            });
+            return Err(off_track());
         }
-        let kinematics = if wheel {
-            self.carrier_kinematics(x)
-        } else {
-            self.carrier_shape(x)
-                .map(|n| [n, ShapeVec::default(), ShapeVec::default()])
-        };
-        let [n, mut dn, mut ddn] = match kinematics {
-            Some(k) => k,
-            None if self.track.is_none() => [ShapeVec::default(); 3], // rigid ground off the bridge
-            None => {
-                return Err(StepError::OffTrack {
-                    t,
-                    x,
-                    start: self.x_limit.0,
-                    end: self.x_limit.1,
-                });
+        if wheel {
+            match self.carrier_kinematics(x) {
+                Some([n, dn, ddn]) => [c.n, c.dn, c.ddn] = [n, dn, ddn],
+                None if self.track.is_none() => {
+                    [c.n, c.dn, c.ddn] = [ShapeVec::default(); 3]; // rigid ground off the bridge
+                }
+                None => return Err(off_track()),
             }
-        };
+        } else {
+            c.n = match self.carrier_shape(x) {
+                Some(n) => n,
+                None if self.track.is_none() => ShapeVec::default(),
+                None => return Err(off_track()),
+            };
+            c.dn = ShapeVec::default();
+            c.ddn = ShapeVec::default();
+        }
         let p = &self.params;
         if !p.convective_terms {
-            dn = dn.combine(0.0, &dn, 0.0);
-            ddn = ddn.combine(0.0, &ddn, 0.0);
+            c.dn = c.dn.combine(0.0, &c.dn, 0.0);
+            c.ddn = c.ddn.combine(0.0, &c.ddn, 0.0);
         }
         let Profile { h, dh_dx, d2h_dx2 } = if wheel {
             self.irregularity.vertical(x)
         } else {
             Profile::default()
         };
-        let lateral = if p.lateral_terms {
+        c.lateral = if p.lateral_terms {
             let al = self.irregularity.alignment(x);
             let ga = self.irregularity.gauge(x);
             let w_axle = self.train.axles.first().map_or(0.0, |a| a.static_load);
@@ -545,17 +564,12 @@ impl Model {
         } else {
             0.0
         };
-        Ok(Contact {
-            n,
-            dn,
-            ddn,
-            speed,
-            accel,
-            r: h,
-            r_dot: speed * dh_dx,
-            r_ddot: speed * speed * d2h_dx2 + accel * dh_dx,
-            lateral,
-        })
+        c.speed = speed;
+        c.accel = accel;
+        c.r = h;
+        c.r_dot = speed * dh_dx;
+        c.r_ddot = speed * speed * d2h_dx2 + accel * dh_dx;
+        Ok(())
     }
 
     fn contacts(
@@ -580,9 +594,9 @@ impl Model {
         wheels: bool,
         out: &mut Vec<Contact>,
     ) -> Result<(), StepError> {
-        out.clear();
-        for axle in &self.train.axles {
-            out.push(self.contact(front_x - axle.behind, speed, accel, t, wheels)?);
+        out.resize_with(self.train.axles.len(), Contact::default);
+        for (axle, c) in self.train.axles.iter().zip(out.iter_mut()) {
+            self.contact_into(front_x - axle.behind, speed, accel, t, wheels, c)?;
         }
         Ok(())
     }
@@ -844,17 +858,16 @@ impl System {
         let midspans = (0..deck.spans.len().min(MAX_SPANS))
             .filter_map(|k| deck.midspan(k))
             .collect();
-        let span_dofs = deck
-            .mesh
-            .elements
-            .iter()
-            .filter_map(|e| {
-                let d = e.dofs[2]?;
-                let x = e.x0 + e.l;
-                let k = deck.spans.iter().position(|&(a, b)| a < x && x < b)?;
-                (k < MAX_SPANS).then_some((d, k))
-            })
-            .collect();
+        let mut span_dofs = vec![Vec::new(); deck.spans.len().min(MAX_SPANS)];
+        for e in &deck.mesh.elements {
+            let x = e.x0 + e.l;
+            if let Some(d) = e.dofs[2]
+                && let Some(k) = deck.spans.iter().position(|&(a, b)| a < x && x < b)
+                && k < MAX_SPANS
+            {
+                span_dofs[k].push(d);
+            }
+        }
         let load_effects = LoadEffects::new(&deck, track.as_ref());
         let mut model = Model {
             load_effects,
@@ -1713,13 +1726,14 @@ fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
     e[ENV_FORCE_MIN] = f_min;
     e[ENV_FORCE_MAX] = f_max;
     e[ENV_UNLOADING] = unloading;
-    for &d in &model.deck.y_dofs {
-        e[ENV_DECK_W] = e[ENV_DECK_W].max(s.x[d].abs());
-        e[ENV_DECK_A] = e[ENV_DECK_A].max(s.a[d].abs());
-    }
-    for &(d, k) in &model.span_dofs {
-        e[ENV_SPAN_W + k] = e[ENV_SPAN_W + k].max(s.x[d].abs());
-        e[ENV_SPAN_A + k] = e[ENV_SPAN_A + k].max(s.a[d].abs());
+    [e[ENV_DECK_W], e[ENV_DECK_A]] = abs_max(
+        [e[ENV_DECK_W], e[ENV_DECK_A]],
+        &model.deck.y_dofs,
+        [&s.x, &s.a],
+    );
+    for (k, dofs) in model.span_dofs.iter().enumerate() {
+        [e[ENV_SPAN_W + k], e[ENV_SPAN_A + k]] =
+            abs_max([e[ENV_SPAN_W + k], e[ENV_SPAN_A + k]], dofs, [&s.x, &s.a]);
     }
     // The middle of a span with an odd number of elements is not a node: it counts too, so
     // that a span's envelope bounds its `deck_w[k]`.
@@ -1745,6 +1759,29 @@ fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
     update_load_effects(model, s, &wheel_loads);
 }
 
+fn transpose(a: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    std::array::from_fn(|c| std::array::from_fn(|r| a[r][c]))
+}
+
+/// The running maxima `m` of |x[d]| and of |a[d]| taken on over `dofs`, in four chains each
+/// (a set's maximum is the same in any order; f64::max passes over NaN either way).
+fn abs_max(m: [f64; 2], dofs: &[usize], [x, a]: [&[f64]; 2]) -> [f64; 2] {
+    let (mut mx, mut ma) = ([m[0]; 4], [m[1]; 4]);
+    let mut chunks = dofs.chunks_exact(4);
+    for c in &mut chunks {
+        for l in 0..4 {
+            mx[l] = mx[l].max(x[c[l]].abs());
+            ma[l] = ma[l].max(a[c[l]].abs());
+        }
+    }
+    for &d in chunks.remainder() {
+        mx[0] = mx[0].max(x[d].abs());
+        ma[0] = ma[0].max(a[d].abs());
+    }
+    let total = |m: [f64; 4]| m[0].max(m[1]).max(m[2].max(m[3]));
+    [total(mx), total(ma)]
+}
+
 /// Bending moment and shear at both ends of every deck element of a reported span, from its
 /// end forces f = K_e u + M_e ü − Σ N_eᵀ P (the loads of the sleepers, or of the wheels on a
 /// direct track, that rest on it), and the kink at every support. Sagging positive: with y
@@ -1768,9 +1805,13 @@ fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)])
     for (index, ee) in le.elements.iter().enumerate() {
         let el = &mesh.elements[ee.element];
         let (u, a) = (read(&el.dofs, &s.x), read(&el.dofs, &s.a));
-        let mut f = [0.0; 4];
-        for (r, fr) in f.iter_mut().enumerate() {
-            *fr = (0..4).map(|c| ee.k[r][c] * u[c] + ee.m[r][c] * a[c]).sum();
+        // f[r] = Σ_c (K[r][c] u[c] + M[r][c] ü[c]), summed in c's order from −0 as
+        // `Iterator::sum` does, a column at a time.
+        let mut f = [-0.0; 4];
+        for ((k_c, m_c), (u_c, a_c)) in (ee.k_cols.iter().zip(&ee.m_cols)).zip(u.iter().zip(&a)) {
+            for ((f, k), m) in f.iter_mut().zip(k_c).zip(m_c) {
+                *f += k * u_c + m * a_c;
+            }
         }
         if let Some(track) = &model.track {
             let v = read(&el.dofs, &s.v);
