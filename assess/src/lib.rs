@@ -377,8 +377,10 @@ pub fn job(
 /// steps in 1128 s of CPU, runs.csv and timing.csv of a whole `scripts/wouri`) against the
 /// assessment's 31.2 µs (every train and variant at 60, 150 and 250 km/h: 3.83 M steps; the
 /// `assess:` line prints it); a whole fresh-clone `scripts/wouri` the same day gave 32.4 against
-/// 162 µs, 0.20. Only the bar's estimate of the time left depends on it.
-const STEP_WEIGHT: f64 = 0.21;
+/// 162 µs, 0.20. After the assessment's step got cheaper, a fresh-clone `scripts/wouri` of
+/// 679a018 (2026-12-25) gave 26.8 against 158 µs (1211 s of CPU for the study's 7.67 M steps),
+/// 0.17. Only the bar's estimate of the time left depends on it.
+const STEP_WEIGHT: f64 = 0.17;
 
 /// The work the refinement, the histories and the convergence run add to the coarse sweep's,
 /// in Newmark steps, reserved on the progress bar ahead. Measured 2026-12-22 on `scripts/wouri`
