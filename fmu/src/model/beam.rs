@@ -79,6 +79,21 @@ mod tests {
         }
     }
 
+    /// Both matrices are symmetric to the bit (each pair of entries is the same expression):
+    /// the load effects read a row as the column it equals.
+    #[test]
+    fn mass_and_stiffness_are_symmetric_to_the_bit() {
+        for (l, q) in [(1.5, 3.0), (5.3, 2.0e4), (0.6, 7.1e10)] {
+            for a in [mass(q, l), stiffness(q, l)] {
+                for (r, row) in a.iter().enumerate() {
+                    for (c, v) in row.iter().enumerate() {
+                        assert_eq!(v.to_bits(), a[c][r].to_bits(), "l {l}: ({r}, {c})");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn mass_sums_to_element_mass_and_stiffness_has_rigid_null_space() {
         let (m, l) = (3.0, 1.5);

@@ -380,19 +380,29 @@ const MODES: usize = 4;
 const MODES_512: usize = 8;
 
 impl Products {
+    /// The widest products this CPU runs.
     fn detect() -> Products {
+        [Products::Fused512, Products::Fused256]
+            .into_iter()
+            .find(|p| p.supported())
+            .unwrap_or(Products::Separate)
+    }
+
+    /// Whether this CPU has every instruction set these products are compiled for.
+    fn supported(self) -> bool {
         #[cfg(target_arch = "x86_64")]
-        {
-            let fma = std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma");
-            if fma && std::arch::is_x86_feature_detected!("avx512f") {
-                return Products::Fused512;
-            }
-            if fma {
-                return Products::Fused256;
-            }
+        let (fma, avx512) = (
+            std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma"),
+            std::arch::is_x86_feature_detected!("avx512f"),
+        );
+        #[cfg(not(target_arch = "x86_64"))]
+        let (fma, avx512) = (false, false);
+        match self {
+            Products::Separate => true,
+            Products::Fused256 => fma,
+            Products::Fused512 => fma && avx512,
         }
-        Products::Separate
     }
 
     /// Whether the multiply-adds are fused (one rounding each).
@@ -409,10 +419,12 @@ impl Products {
         let f = &f[lo..hi];
         match self {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `detect` found AVX2, FMA and AVX-512F on this CPU, all `project_512` needs.
+            // SAFETY: a Fused512 is only made where `supported` found AVX2, FMA and AVX-512F
+            // (by `detect`; in tests after asking it), all that `project_512` needs.
             Products::Fused512 => unsafe { project_512(phi, n, f, lo, p) },
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `project_fma` needs.
+            // SAFETY: a Fused256 is only made where `supported` found AVX2 and FMA, all that
+            // `project_fma` needs.
             Products::Fused256 => unsafe { project_fma(phi, n, f, lo, p) },
             _ => project_body::<Separate, MODES>(phi, n, f, lo, p),
         }
@@ -422,10 +434,10 @@ impl Products {
     fn expand<const K: usize>(self, phi: &[f64], n: usize, z: [&[f64]; K], y: [&mut [f64]; K]) {
         match self {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `detect` found AVX2, FMA and AVX-512F on this CPU, all `expand_512` needs.
+            // SAFETY: as in `project`, this CPU has AVX2, FMA and AVX-512F, all `expand_512` needs.
             Products::Fused512 => unsafe { expand_512(phi, n, z, y) },
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `detect` found AVX2 and FMA on this CPU, all that `expand_fma` needs.
+            // SAFETY: as in `project`, this CPU has AVX2 and FMA, all that `expand_fma` needs.
             Products::Fused256 => unsafe { expand_fma(phi, n, z, y) },
             _ => expand_body::<Separate, K, ROWS>(phi, n, z, y),
         }
@@ -606,18 +618,10 @@ mod tests {
     /// rounding; the 256- and 512-bit fused kernels agree to the last bit.
     #[test]
     fn products_equal_the_plain_sums() {
-        let mut kernels = vec![Products::Separate];
-        #[cfg(target_arch = "x86_64")]
-        {
-            let fma = std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma");
-            if fma {
-                kernels.push(Products::Fused256);
-            }
-            if fma && std::arch::is_x86_feature_detected!("avx512f") {
-                kernels.push(Products::Fused512);
-            }
-        }
+        let kernels: Vec<Products> = [Products::Separate, Products::Fused256, Products::Fused512]
+            .into_iter()
+            .filter(|p| p.supported())
+            .collect();
         assert_eq!(kernels.last(), Some(&Products::detect()));
         let sizes = [
             (1, 1),

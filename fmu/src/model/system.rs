@@ -331,10 +331,10 @@ struct ElementEffects {
     /// Index into the deck mesh.
     element: usize,
     span: usize,
-    /// K_e and M_e by columns (`k_cols[c][r]` = K_e[r][c]): the element forces are a sum of
-    /// columns, four rows at a time.
-    k_cols: [[f64; 4]; 4],
-    m_cols: [[f64; 4]; 4],
+    /// K_e and M_e, symmetric to the bit (`beam`), so that row c is also column c: the
+    /// element forces are a sum of columns, four rows at a time.
+    k: [[f64; 4]; 4],
+    m: [[f64; 4]; 4],
     /// Sleepers on this element: (index into the track's sleepers, the element's local shape
     /// functions under it, constrained DOFs included).
     sleepers: Vec<(usize, [f64; 4])>,
@@ -349,8 +349,8 @@ impl LoadEffects {
                 (span < MAX_SPANS).then(|| ElementEffects {
                     element: i,
                     span,
-                    k_cols: transpose(beam::stiffness(deck.ei, e.l)),
-                    m_cols: transpose(beam::mass(deck.m, e.l)),
+                    k: beam::stiffness(deck.ei, e.l),
+                    m: beam::mass(deck.m, e.l),
                     sleepers: Vec::new(),
                 })
             })
@@ -492,25 +492,11 @@ impl Model {
         }
     }
 
-    /// The contact of an axle at `x`. For a `wheel` (an axle with mass or suspension) all of
-    /// it; for an axle load only where it stands and its lateral force, the rest zero: the
-    /// shape functions' derivatives and the irregularity enter a load's force and outputs
-    /// only through its zero mass and suspension.
-    fn contact(
-        &self,
-        x: f64,
-        speed: f64,
-        accel: f64,
-        t: f64,
-        wheel: bool,
-    ) -> Result<Contact, StepError> {
-        let mut c = Contact::default();
-        self.contact_into(x, speed, accel, t, wheel, &mut c)?;
-        Ok(c)
-    }
-
-    /// `contact`, written into `c` in place: a step sets one per axle, and moving the
-    /// 272-byte result into the scratch cost as much as computing it.
+    /// The contact of an axle at `x`, into `c`. For a `wheel` (an axle with mass or
+    /// suspension) all of it; for an axle load only where it stands and its lateral force, the
+    /// rest zero: the shape functions' derivatives and the irregularity enter a load's force
+    /// and outputs only through its zero mass and suspension. Written in place: a step sets one
+    /// per axle, and moving a 272-byte result into the scratch cost as much as computing it.
     fn contact_into(
         &self,
         x: f64,
@@ -1232,17 +1218,15 @@ impl System {
         out.car_a = car_acceleration(model, s);
         // The first vehicle's axles; positions are valid for any state the model produced.
         let axles = model.train.axles.iter().filter(|a| a.vehicle == 0).take(4);
+        let mut c = Contact::default();
         for (h, axle) in axles.enumerate() {
-            let contact = model.contact(
-                s.front_x - axle.behind,
-                s.speed,
-                s.acceleration,
-                s.time,
-                true,
-            );
-            let Ok(c) = contact else {
+            let x = s.front_x - axle.behind;
+            if model
+                .contact_into(x, s.speed, s.acceleration, s.time, true, &mut c)
+                .is_err()
+            {
                 continue;
-            };
+            }
             if h == 0 {
                 out.rail_w_front = c.n.dot(&s.x);
                 out.rail_a_front = c.n.dot(&s.a);
@@ -1759,10 +1743,6 @@ fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
     update_load_effects(model, s, &wheel_loads);
 }
 
-fn transpose(a: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
-    std::array::from_fn(|c| std::array::from_fn(|r| a[r][c]))
-}
-
 /// The running maxima `m` of |x[d]| and of |a[d]| taken on over `dofs`, in four chains each
 /// (a set's maximum is the same in any order; f64::max passes over NaN either way).
 fn abs_max(m: [f64; 2], dofs: &[usize], [x, a]: [&[f64]; 2]) -> [f64; 2] {
@@ -1808,7 +1788,7 @@ fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)])
         // f[r] = Σ_c (K[r][c] u[c] + M[r][c] ü[c]), summed in c's order from −0 as
         // `Iterator::sum` does, a column at a time.
         let mut f = [-0.0; 4];
-        for ((k_c, m_c), (u_c, a_c)) in (ee.k_cols.iter().zip(&ee.m_cols)).zip(u.iter().zip(&a)) {
+        for ((k_c, m_c), (u_c, a_c)) in (ee.k.iter().zip(&ee.m)).zip(u.iter().zip(&a)) {
             for ((f, k), m) in f.iter_mut().zip(k_c).zip(m_c) {
                 *f += k * u_c + m * a_c;
             }
