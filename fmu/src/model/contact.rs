@@ -22,7 +22,7 @@
 //! the vehicles' part are the same.
 
 use super::deck::ShapeVec;
-use super::dense::{invert_dense, row_sums, solve_dense};
+use super::dense::{InverseWork, invert_dense, invert_dense_with, row_sums, solve_dense_into};
 use super::hertz::{HertzLaw, NotConverged, solve_compressions};
 use super::sparse::{Cholesky, Csr, Path, Reach};
 use std::collections::HashMap;
@@ -30,11 +30,12 @@ use std::collections::HashMap;
 /// One axle's coupling at the current step: L = [[N; 0], [0; b]],
 /// R = [[r1; r1_b·b], [r2; r2_b·b]].
 #[derive(Clone, Debug, Default)]
-pub struct Coupling {
+pub struct Coupling<'a> {
     /// Track shape vector at the contact (empty off the modelled track, e.g. rigid ground).
     pub n: ShapeVec,
-    /// Suspension point on the vehicle (vehicle DOF indices, coefficient).
-    pub b: Vec<(usize, f64)>,
+    /// Suspension point on the vehicle (vehicle DOF indices, coefficient), the axle's own:
+    /// borrowed, so that building a step's couplings allocates nothing per axle.
+    pub b: &'a [(usize, f64)],
     /// Track parts of the two right vectors (on the DOFs of `n`).
     pub r1: ShapeVec,
     pub r2: ShapeVec,
@@ -43,9 +44,9 @@ pub struct Coupling {
     pub r2_b: f64,
 }
 
-impl Coupling {
+impl<'a> Coupling<'a> {
     /// The symmetric case L D Lᵀ with D = [[d11, d12], [d12, 0]].
-    pub fn symmetric(n: ShapeVec, b: Vec<(usize, f64)>, d11: f64, d12: f64) -> Coupling {
+    pub fn symmetric(n: ShapeVec, b: &'a [(usize, f64)], d11: f64, d12: f64) -> Coupling<'a> {
         Coupling {
             r1: n.combine(d11, &n, 0.0),
             r2: n.combine(d12, &n, 0.0),
@@ -144,38 +145,42 @@ impl VehicleInverse {
         }
     }
 
-    /// The vehicle block of each coupling's suspension point (a coupling without one gets a
-    /// group of its own), or None if one point spans two vehicles.
-    fn vehicle_of(&self, couplings: &[&Coupling]) -> Option<Vec<usize>> {
+    /// The vehicle block of each coupling's suspension point into `out` (a coupling without
+    /// one gets a group of its own); false if one point spans two vehicles.
+    fn vehicle_of(&self, couplings: &[&Coupling], out: &mut Vec<usize>) -> bool {
         let alone = self.blocks.len();
-        (couplings.iter().enumerate())
-            .map(|(i, c)| Some(self.block(c)?.unwrap_or(alone + i)))
-            .collect()
+        out.clear();
+        for (i, c) in couplings.iter().enumerate() {
+            match self.block(c) {
+                Some(k) => out.push(k.unwrap_or(alone + i)),
+                None => return false,
+            }
+        }
+        true
     }
 
-    /// The vehicle block of each coupling's suspension point, None if it has none or spans two.
-    fn vehicle_of_each(&self, couplings: &[&Coupling]) -> Vec<Option<usize>> {
-        (couplings.iter())
-            .map(|c| self.block(c).flatten())
-            .collect()
+    /// The vehicle block of each coupling's suspension point into `out`, None if it has none
+    /// or spans two.
+    fn vehicle_of_each(&self, couplings: &[&Coupling], out: &mut Vec<Option<usize>>) {
+        out.clear();
+        out.extend(couplings.iter().map(|c| self.block(c).flatten()));
     }
 
-    /// v ← A_vv⁻¹ v.
-    fn apply(&self, v: &mut [f64]) {
-        let mut tmp = Vec::new();
+    /// v ← A_vv⁻¹ v; `tmp` is scratch.
+    fn apply(&self, v: &mut [f64], tmp: &mut Vec<f64>) {
         for blk in &self.blocks {
             let b = blk.size;
             let part = &mut v[blk.offset..blk.offset + b];
             tmp.clear();
             tmp.extend((0..b).map(|r| (0..b).map(|c| blk.inv[r * b + c] * part[c]).sum::<f64>()));
-            part.copy_from_slice(&tmp);
+            part.copy_from_slice(tmp);
         }
     }
 
-    /// v ← v − A_vv⁻¹ w: the vehicles' part of x = y − S₀⁻¹ W z.
-    fn subtract(&self, mut w: Vec<f64>, v: &mut [f64]) {
-        self.apply(&mut w);
-        for (x, w) in v.iter_mut().zip(&w) {
+    /// v ← v − A_vv⁻¹ w (w is overwritten): the vehicles' part of x = y − S₀⁻¹ W z.
+    fn subtract(&self, w: &mut [f64], v: &mut [f64], tmp: &mut Vec<f64>) {
+        self.apply(w, tmp);
+        for (x, w) in v.iter_mut().zip(w.iter()) {
             *x -= w;
         }
     }
@@ -344,7 +349,8 @@ impl ContactSolver {
     /// Solves (S₀ + Σ W D Wᵀ) x = r in place; `r` holds track DOFs first, then vehicle DOFs.
     pub fn solve(&mut self, couplings: &[Coupling], r: &mut [f64]) -> Result<(), String> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.vehicles.apply(rv);
+        let work = &mut self.capacitance;
+        self.vehicles.apply(rv, &mut work.tmp);
         let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
         if active.is_empty() {
             self.a_tt.solve_in_place(rt);
@@ -360,31 +366,42 @@ impl ContactSolver {
         self.move_to(&under_wheels);
         // Every DOF of these couplings is in `dofs`: it was built from them above.
         let dofs = self.reach.dofs();
-        let at = positions(&active, dofs);
+        let work = &mut self.capacitance;
+        positions(&active, dofs, &mut work.at);
         // y = A_tt⁻¹ r_t, read only under the wheels for now.
         self.a_tt.start_solve(rt);
-        let mut y_at = vec![0.0; dofs.len()];
-        self.a_tt.solution_at(&self.reach, &mut y_at);
+        work.y_at.clear();
+        work.y_at.resize(dofs.len(), 0.0);
+        self.a_tt.solution_at(&self.reach, &mut work.y_at);
         // With several vehicles the vehicle unknowns are eliminated vehicle by vehicle first
         // (an h × h dense system instead of 2h × 2h); one vehicle keeps the plain
         // elimination, and its results their bits.
         let by_vehicle = matches!(self.entries, Entries::Columns { .. });
-        let z = capacitance_solve(
+        capacitance_solve(
             &active,
-            &at,
+            &work.at,
             &self.gram,
-            &y_at,
+            &work.y_at,
             rv,
             &self.vehicles,
             by_vehicle,
-            &mut self.capacitance,
+            &mut work.system,
         )?;
         // x = y − S₀⁻¹ W z: on the track, A_tt⁻¹ (r_t − Σ N_k z_k), the sum being nonzero only
         // under the wheels, so it is subtracted on the reach before the back pass.
-        let (q, wv) = loads(&active, &at, &z, dofs.len(), rv.len());
-        self.a_tt.subtract_forward(&self.reach, &q);
+        let (len, nv) = (dofs.len(), rv.len());
+        loads(
+            &active,
+            &work.at,
+            &work.system.z,
+            len,
+            nv,
+            &mut work.q,
+            &mut work.wv,
+        );
+        self.a_tt.subtract_forward(&self.reach, &work.q);
         self.a_tt.finish_solve(rt);
-        self.vehicles.subtract(wv, rv);
+        self.vehicles.subtract(&mut work.wv, rv, &mut work.tmp);
         Ok(())
     }
 
@@ -402,7 +419,7 @@ impl ContactSolver {
         r: &mut [f64],
     ) -> Result<(), NotConverged> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.vehicles.apply(rv);
+        self.vehicles.apply(rv, &mut self.capacitance.tmp);
         let h = gaps.len();
         let mut under_wheels: Vec<usize> = gaps
             .iter()
@@ -461,7 +478,8 @@ impl ContactSolver {
             self.a_tt.subtract_forward(&self.reach, &q);
             self.a_tt.finish_solve(rt);
         }
-        self.vehicles.subtract(wv, rv);
+        self.vehicles
+            .subtract(&mut wv, rv, &mut self.capacitance.tmp);
         Ok(())
     }
 }
@@ -507,110 +525,154 @@ impl ModalContactSolver {
     }
 
     /// `r`: the step's known loads, the deck's first (nonzero only under the axles of
-    /// `couplings`, one per axle), then the vehicles'. `free(dofs)`: the deck's free response
-    /// x₀ at those DOFs (sorted). Returns in `r` the load on the deck at the step's end (the
-    /// known loads less the couplings' forces) and the vehicles' new displacements.
+    /// `couplings`, one per axle), then the vehicles'. `free(dofs, x₀)`: the deck's free
+    /// response x₀ at those DOFs (sorted), into its second argument. Returns in `r` the load on
+    /// the deck at the step's end (the known loads less the couplings' forces) and the
+    /// vehicles' new displacements.
     pub fn solve(
         &self,
         couplings: &[Coupling],
-        free: impl FnOnce(&[usize]) -> Vec<f64>,
+        free: impl FnOnce(&[usize], &mut Vec<f64>),
         r: &mut [f64],
         work: &mut CapacitanceWork,
     ) -> Result<(), String> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        self.vehicles.apply(rv);
+        self.vehicles.apply(rv, &mut work.tmp);
         let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
         if active.is_empty() {
             return Ok(());
         }
-        let mut dofs: Vec<usize> = (couplings.iter())
-            .flat_map(|c| c.n.entries().map(|(d, _)| d))
-            .collect();
+        let CapacitanceWork {
+            gram,
+            gram_of,
+            dofs,
+            at,
+            y_at,
+            rt_at,
+            f_rt,
+            q,
+            wv,
+            tmp,
+            system,
+        } = work;
+        dofs.clear();
+        dofs.extend(couplings.iter().flat_map(|c| c.n.entries().map(|(d, _)| d)));
         dofs.sort_unstable();
         dofs.dedup();
         let len = dofs.len();
         let n = self.n_t;
         // F between those DOFs; they stay the same from one step to the next until a wheel
         // enters another element (about half the steps of a 16-car train), and so does it.
-        // Taken out of `work` (which the capacitance solve borrows) with what they are, and
-        // put back after it: a return in between leaves `work` with none.
-        let mut gram = std::mem::take(&mut work.gram);
-        let mut gram_of = std::mem::take(&mut work.gram_of);
-        if gram_of.0 != self.id || gram_of.1 != dofs {
+        if gram_of.0 != self.id || gram_of.1 != *dofs {
             // Every entry is written: no need to zero it.
             gram.resize(len * len, 0.0);
             for (a, &d) in dofs.iter().enumerate() {
                 let row = &self.flexibility[d * n..(d + 1) * n];
-                for (g, &e) in gram[a * len..(a + 1) * len].iter_mut().zip(&dofs) {
+                for (g, &e) in gram[a * len..(a + 1) * len].iter_mut().zip(dofs.iter()) {
                     *g = row[e];
                 }
             }
-            gram_of = (self.id, dofs.clone());
+            gram_of.0 = self.id;
+            gram_of.1.clone_from(dofs);
         }
         // y = x₀ + F r_t under the wheels (r_t is zero elsewhere).
-        let mut y_at = free(&dofs);
+        free(dofs, y_at);
         if y_at.len() != len {
             return Err(format!("{} free responses for {len} DOFs", y_at.len()));
         }
-        let rt_at: Vec<f64> = dofs.iter().map(|&e| rt[e]).collect();
-        let mut f_rt = vec![0.0; len];
-        row_sums(|a| &gram[a * len..(a + 1) * len], &rt_at, &mut f_rt);
-        for (y, s) in y_at.iter_mut().zip(&f_rt) {
+        rt_at.clear();
+        rt_at.extend(dofs.iter().map(|&e| rt[e]));
+        f_rt.clear();
+        f_rt.resize(len, 0.0);
+        row_sums(|a| &gram[a * len..(a + 1) * len], rt_at, f_rt);
+        for (y, s) in y_at.iter_mut().zip(f_rt.iter()) {
             *y += s;
         }
-        let at = positions(&active, &dofs);
+        positions(&active, dofs, at);
         let by_vehicle = self.vehicles.blocks.len() > 1;
-        let z = capacitance_solve(
+        capacitance_solve(
             &active,
-            &at,
-            &gram,
-            &y_at,
+            at,
+            gram,
+            y_at,
             rv,
             &self.vehicles,
             by_vehicle,
-            work,
-        );
-        work.gram = gram;
-        work.gram_of = gram_of;
-        let z = z?;
-        let (q, wv) = loads(&active, &at, &z, len, rv.len());
-        for (&d, q) in dofs.iter().zip(&q) {
+            system,
+        )?;
+        loads(&active, at, &system.z, len, rv.len(), q, wv);
+        for (&d, q) in dofs.iter().zip(q.iter()) {
             rt[d] -= q;
         }
-        self.vehicles.subtract(wv, rv);
+        self.vehicles.subtract(wv, rv, tmp);
         Ok(())
     }
 }
 
 /// Where each DOF of each coupling's shape vector stands in `dofs` (sorted; it holds them all).
 /// r1 and r2 are on n's DOFs, so one table of positions per coupling serves all three.
-fn positions(active: &[&Coupling], dofs: &[usize]) -> Vec<[usize; 4]> {
+fn positions(active: &[&Coupling], dofs: &[usize], out: &mut Vec<[usize; 4]>) {
     let index = |d: usize| dofs.binary_search(&d).unwrap_or_else(|_| unreachable!());
-    active
-        .iter()
-        .map(|c| {
-            let mut i = [0; 4];
-            for (k, (d, _)) in c.n.entries().enumerate() {
-                i[k] = index(d);
-            }
-            i
-        })
-        .collect()
+    out.clear();
+    out.extend(active.iter().map(|c| {
+        let mut i = [0; 4];
+        for (k, (d, _)) in c.n.entries().enumerate() {
+            i[k] = index(d);
+        }
+        i
+    }));
 }
 
-/// Scratch of `capacitance_solve`, kept between steps: a long train's step then allocates
-/// (and zeroes) none of its h × h and 2h × 2h arrays.
+/// Scratch of a contact solve, kept between steps: a step then allocates (and zeroes) none
+/// of its vectors, a long train's h × h and 2h × 2h arrays among them. Every value a solve
+/// reads is written by it first, so what a vector held before does not change a bit.
 #[derive(Debug, Default)]
 pub struct CapacitanceWork {
     /// The modal solver's entries of F between the DOFs under the wheels, and whose F and
     /// which DOFs they are (solver id 0: none yet).
     gram: Vec<f64>,
     gram_of: (u64, Vec<usize>),
+    /// The modal solver's DOFs under the wheels.
+    dofs: Vec<usize>,
+    /// Each coupling's positions among the DOFs under the wheels.
+    at: Vec<[usize; 4]>,
+    /// y under the wheels; the modal solver's known track loads there, and F times them.
+    y_at: Vec<f64>,
+    rt_at: Vec<f64>,
+    f_rt: Vec<f64>,
+    /// The couplings' loads W z, under the wheels and on the vehicle DOFs.
+    q: Vec<f64>,
+    wv: Vec<f64>,
+    /// Scratch of `VehicleInverse::apply`.
+    tmp: Vec<f64>,
+    system: SystemWork,
+}
+
+/// Scratch of `capacitance_solve`; its solution z is left in `z`.
+#[derive(Debug, Default)]
+struct SystemWork {
     sn: Vec<f64>,
     sn_rows: Vec<f64>,
     lhs: Vec<f64>,
     t1: Vec<f64>,
     t2: Vec<f64>,
+    rhs: Vec<f64>,
+    z: Vec<f64>,
+    vehicle: Vec<usize>,
+    vehicle_each: Vec<Option<usize>>,
+    by_vehicle: ByVehicleWork,
+}
+
+/// Scratch of `solve_by_vehicle`.
+#[derive(Debug, Default)]
+struct ByVehicleWork {
+    r_t: Vec<f64>,
+    w: Vec<f64>,
+    axles: Vec<usize>,
+    block: Vec<f64>,
+    v1: Vec<f64>,
+    inverse: InverseWork,
+    z_t: Vec<f64>,
 }
 
 /// z = (I + Rᵀ S₀⁻¹ L)⁻¹ Rᵀ y, the capacitance system of the couplings `active` (2 unknowns
@@ -618,7 +680,7 @@ pub struct CapacitanceWork {
 /// the track's S₀⁻¹ between the DOFs under the wheels (`y_at.len()` squared, row-major,
 /// symmetric to the bit), `at` each coupling's positions among them, `y_at` and `yv` the track
 /// part of y there and its vehicle part. `by_vehicle`: eliminate the vehicle unknowns vehicle
-/// by vehicle. Where the CPU has AVX2 the same operations run in 256-bit registers: no
+/// by vehicle. z is left in `work.z`. Where the CPU has AVX2 the same operations run in 256-bit registers: no
 /// multiply-add is fused and no sum reordered, so the result has the same bits either way.
 #[allow(clippy::too_many_arguments)]
 fn capacitance_solve(
@@ -629,8 +691,8 @@ fn capacitance_solve(
     yv: &[f64],
     vehicles: &VehicleInverse,
     by_vehicle: bool,
-    work: &mut CapacitanceWork,
-) -> Result<Vec<f64>, String> {
+    work: &mut SystemWork,
+) -> Result<(), String> {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, all that `capacitance_solve_avx2` is compiled for.
@@ -652,8 +714,8 @@ fn capacitance_solve_avx2(
     yv: &[f64],
     vehicles: &VehicleInverse,
     by_vehicle: bool,
-    work: &mut CapacitanceWork,
-) -> Result<Vec<f64>, String> {
+    work: &mut SystemWork,
+) -> Result<(), String> {
     capacitance_solve_body(active, at, gram, y_at, yv, vehicles, by_vehicle, work)
 }
 
@@ -667,8 +729,8 @@ fn capacitance_solve_body(
     yv: &[f64],
     vehicles: &VehicleInverse,
     by_vehicle: bool,
-    work: &mut CapacitanceWork,
-) -> Result<Vec<f64>, String> {
+    work: &mut SystemWork,
+) -> Result<(), String> {
     let len = y_at.len();
     let dot_at =
         |v: &ShapeVec, i: &[usize; 4]| -> f64 { (0..v.len).map(|k| v.val[k] * y_at[i[k]]).sum() };
@@ -728,8 +790,9 @@ fn capacitance_solve_body(
             }
         }
     };
-    // Rᵀ y
-    let mut rhs = vec![0.0; dim];
+    // Rᵀ y (every entry written)
+    let rhs = &mut work.rhs;
+    rhs.resize(dim, 0.0);
     for (i, c) in active.iter().enumerate() {
         let by: f64 = c.b.iter().map(|&(d, v)| v * yv[d]).sum();
         rhs[2 * i] = dot_at(&c.r1, &at[i]) + c.r1_b * by;
@@ -737,12 +800,7 @@ fn capacitance_solve_body(
     }
     // Capacitance I + Rᵀ S₀⁻¹ L; S₀ is block diagonal, so a column [N_k; 0] meets only the
     // track parts of R and [0; b_k] only the vehicle parts.
-    let by_vehicle = if by_vehicle {
-        vehicles.vehicle_of(active)
-    } else {
-        None
-    };
-    if let Some(vehicle) = by_vehicle {
+    if by_vehicle && vehicles.vehicle_of(active, &mut work.vehicle) {
         // In its halves: T₁ + I and T₂ whole, the vehicle columns only where
         // `solve_by_vehicle` reads them, on the pairs of one vehicle.
         let (s, t2) = (&mut work.t1, &mut work.t2);
@@ -755,19 +813,28 @@ fn capacitance_solve_body(
         }
         let vehicle_part = |i: usize, k: usize| {
             let (ci, ck) = (active[i], active[k]);
-            let bb = vehicles.b_inv_b(&ci.b, &ck.b);
+            let bb = vehicles.b_inv_b(ci.b, ck.b);
             let v2 = ci.r2_b * bb;
             [ci.r1_b * bb, if i == k { v2 + 1.0 } else { v2 }]
         };
-        return solve_by_vehicle(s, t2, vehicle_part, &rhs, &vehicle)
-            .ok_or_else(|| "singular contact system".to_string());
+        return solve_by_vehicle(
+            s,
+            t2,
+            vehicle_part,
+            rhs,
+            &work.vehicle,
+            &mut work.by_vehicle,
+            &mut work.z,
+        )
+        .ok_or_else(|| "singular contact system".to_string());
     }
     // Whole; every entry is written below.
     let lhs = &mut work.lhs;
     lhs.resize(dim * dim, 0.0);
     // Suspension points on two different vehicles meet nowhere in A_vv⁻¹ (b_inv_b is 0 for
     // them), which a train's many pairs need not look up.
-    let vehicle = vehicles.vehicle_of_each(active);
+    let vehicle = &mut work.vehicle_each;
+    vehicles.vehicle_of_each(active, vehicle);
     let (t1, t2) = (&mut work.t1, &mut work.t2);
     t1.resize(h, 0.0);
     t2.resize(h, 0.0);
@@ -778,7 +845,7 @@ fn capacitance_solve_body(
         for (k, ck) in active.iter().enumerate() {
             let bb = match (vehicle[i], vehicle[k]) {
                 (Some(a), Some(b)) if a != b => 0.0,
-                _ => vehicles.b_inv_b(&ci.b, &ck.b),
+                _ => vehicles.b_inv_b(ci.b, ck.b),
             };
             row1[2 * k] = t1[k];
             row2[2 * k] = t2[k];
@@ -789,29 +856,33 @@ fn capacitance_solve_body(
     for i in 0..dim {
         lhs[i * dim + i] += 1.0;
     }
-    solve_dense(lhs, &mut rhs, dim).ok_or_else(|| "singular contact system".to_string())
+    solve_dense_into(lhs, rhs, dim, &mut work.z)
+        .ok_or_else(|| "singular contact system".to_string())
 }
 
-/// W z of the capacitance solution `z`: Σ N_k z_2k on the DOFs under the wheels (at their
-/// positions `at`, `len` of them) and Σ b_k z_2k+1 on the `nv` vehicle DOFs.
+/// W z of the capacitance solution `z` into `q` and `wv`: Σ N_k z_2k on the DOFs under the
+/// wheels (at their positions `at`, `len` of them) and Σ b_k z_2k+1 on the `nv` vehicle DOFs.
 fn loads(
     active: &[&Coupling],
     at: &[[usize; 4]],
     z: &[f64],
     len: usize,
     nv: usize,
-) -> (Vec<f64>, Vec<f64>) {
-    let mut q = vec![0.0; len];
-    let mut wv = vec![0.0; nv];
+    q: &mut Vec<f64>,
+    wv: &mut Vec<f64>,
+) {
+    q.clear();
+    q.resize(len, 0.0);
+    wv.clear();
+    wv.resize(nv, 0.0);
     for (i, c) in active.iter().enumerate() {
         for (k, (_, v)) in c.n.entries().enumerate() {
             q[at[i][k]] += z[2 * i] * v;
         }
-        for &(d, v) in &c.b {
+        for &(d, v) in c.b {
             wv[d] += z[2 * i + 1] * v;
         }
     }
-    (q, wv)
 }
 
 /// Keeps the more recently used half of a cache whose values carry the tick of their last use.
@@ -829,7 +900,8 @@ fn drop_older_half<T>(cache: &mut HashMap<usize, (T, u64)>) {
 /// with W = (I + V₂)⁻¹ [T₂, r_v], one small inverse per vehicle, the track unknowns solve
 /// (I + T₁ − V₁ W_T) z_t = r_t − V₁ W_r, and z_v = W_r − W_T z_t. `s` holds I + T₁ (h × h,
 /// row-major; overwritten), `t2` T₂, `vehicle_part(i, k)` the entries (V₁, I + V₂)_ik of two
-/// axles of one vehicle, `rhs` the right-hand side in the system's order. None if singular.
+/// axles of one vehicle, `rhs` the right-hand side in the system's order. The solution goes
+/// into `z`; None if singular.
 #[inline(always)]
 fn solve_by_vehicle(
     s: &mut [f64],
@@ -837,24 +909,39 @@ fn solve_by_vehicle(
     vehicle_part: impl Fn(usize, usize) -> [f64; 2],
     rhs: &[f64],
     vehicle: &[usize],
-) -> Option<Vec<f64>> {
+    work: &mut ByVehicleWork,
+    z: &mut Vec<f64>,
+) -> Option<()> {
     let h = vehicle.len();
     let dim = 2 * h;
-    let mut r_t: Vec<f64> = (0..h).map(|i| rhs[2 * i]).collect();
+    let ByVehicleWork {
+        r_t,
+        w,
+        axles,
+        block,
+        v1,
+        inverse,
+        z_t,
+    } = work;
+    r_t.clear();
+    r_t.extend((0..h).map(|i| rhs[2 * i]));
     // Row k of W: [(I + V₂)⁻¹ T₂ | (I + V₂)⁻¹ r_v] for axle k (h + 1 values).
-    let mut w = vec![0.0; h * (h + 1)];
-    let mut axles: Vec<usize> = (0..h).collect();
+    w.clear();
+    w.resize(h * (h + 1), 0.0);
+    axles.clear();
+    axles.extend(0..h);
     axles.sort_by_key(|&i| vehicle[i]);
     for group in axles.chunk_by(|&i, &k| vehicle[i] == vehicle[k]) {
         let m = group.len();
-        let mut block = vec![0.0; m * m];
-        let mut v1 = vec![0.0; m * m];
+        // Every entry of both is written below.
+        block.resize(m * m, 0.0);
+        v1.resize(m * m, 0.0);
         for (p, &i) in group.iter().enumerate() {
             for (q, &k) in group.iter().enumerate() {
                 [v1[p * m + q], block[p * m + q]] = vehicle_part(i, k);
             }
         }
-        let inv = invert_dense(&block, m)?;
+        let inv = invert_dense_with(&block[..m * m], m, inverse)?;
         for (p, &k) in group.iter().enumerate() {
             let row = &mut w[k * (h + 1)..(k + 1) * (h + 1)];
             for (q, &l) in group.iter().enumerate() {
@@ -881,19 +968,26 @@ fn solve_by_vehicle(
             }
         }
     }
-    let z_t = solve_dense(s, &mut r_t, h)?;
-    let mut z = vec![0.0; dim];
+    solve_dense_into(s, r_t, h, z_t)?;
+    z.clear();
+    z.resize(dim, 0.0);
     for k in 0..h {
         let row = &w[k * (h + 1)..(k + 1) * (h + 1)];
         z[2 * k] = z_t[k];
-        z[2 * k + 1] = row[h] - row[..h].iter().zip(&z_t).map(|(a, b)| a * b).sum::<f64>();
+        z[2 * k + 1] = row[h]
+            - row[..h]
+                .iter()
+                .zip(z_t.iter())
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
     }
-    Some(z)
+    Some(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::dense::solve_dense;
     use crate::model::sparse::Assembly;
 
     /// The low-rank solve equals a direct solve of the full matrix (assembled here densely),
@@ -948,10 +1042,85 @@ mod tests {
                 lhs[(2 * i + 1) * dim + 2 * k + 1],
             ]
         };
-        let z = solve_by_vehicle(&mut s, &t2, vehicle_part, &rhs, &vehicle).unwrap();
+        let mut z = Vec::new();
+        let s0 = s.clone();
+        solve_by_vehicle(
+            &mut s,
+            &t2,
+            vehicle_part,
+            &rhs,
+            &vehicle,
+            &mut ByVehicleWork::default(),
+            &mut z,
+        )
+        .unwrap();
         let expected = solve_dense(&mut lhs.clone(), &mut rhs.clone(), dim).unwrap();
         for i in 0..dim {
             assert!((z[i] - expected[i]).abs() < 1e-13, "{i}");
+        }
+        // Scratch a larger solve left behind gives the same bits.
+        let mut again = vec![f64::NAN; 3 * dim];
+        let mut s = s0;
+        let mut work = dirty().system.by_vehicle;
+        solve_by_vehicle(
+            &mut s,
+            &t2,
+            vehicle_part,
+            &rhs,
+            &vehicle,
+            &mut work,
+            &mut again,
+        )
+        .unwrap();
+        assert_eq!(bits(&again), bits(&z));
+    }
+
+    fn bits(v: &[f64]) -> Vec<u64> {
+        v.iter().map(|x| x.to_bits()).collect()
+    }
+
+    /// Scratch as a larger solve could leave it, full of NaN where it holds values: a solve
+    /// that read a value before writing it would return NaN, or bits other than with fresh
+    /// scratch.
+    fn dirty() -> CapacitanceWork {
+        let nan = || vec![f64::NAN; 500];
+        // An inverse of a larger block leaves its scratch full.
+        let mut inverse = InverseWork::default();
+        let big: Vec<f64> = (0..49)
+            .map(|k| if k % 8 == 0 { 9.0 } else { 0.1 * k as f64 })
+            .collect();
+        invert_dense_with(&big, 7, &mut inverse).unwrap();
+        CapacitanceWork {
+            gram: nan(),
+            gram_of: (0, vec![3; 7]),
+            dofs: vec![1000; 9],
+            at: vec![[77; 4]; 9],
+            y_at: nan(),
+            rt_at: nan(),
+            f_rt: nan(),
+            q: nan(),
+            wv: nan(),
+            tmp: nan(),
+            system: SystemWork {
+                sn: nan(),
+                sn_rows: nan(),
+                lhs: nan(),
+                t1: nan(),
+                t2: nan(),
+                rhs: nan(),
+                z: nan(),
+                vehicle: vec![9; 9],
+                vehicle_each: vec![Some(9); 9],
+                by_vehicle: ByVehicleWork {
+                    r_t: nan(),
+                    w: nan(),
+                    axles: vec![99; 9],
+                    block: nan(),
+                    v1: nan(),
+                    inverse,
+                    z_t: nan(),
+                },
+            },
         }
     }
 
@@ -993,9 +1162,9 @@ mod tests {
                 r1_b: -2.0,
                 r2_b: 0.0,
                 n: n1,
-                b: b1.to_vec(),
+                b: b1,
             },
-            Coupling::symmetric(n2, vec![(1, 1.0)], 1.5, -1.0),
+            Coupling::symmetric(n2, &[(1, 1.0)], 1.5, -1.0),
         ];
         let n = n_t + 2;
         let mut full = vec![0.0; n * n];
@@ -1014,7 +1183,7 @@ mod tests {
             let dense = |t: &ShapeVec, bm: f64| {
                 let mut u = vec![0.0; n];
                 t.axpy(1.0, &mut u);
-                for &(d, v) in &c.b {
+                for &(d, v) in c.b {
                     u[n_t + d] += bm * v;
                 }
                 u
@@ -1051,15 +1220,21 @@ mod tests {
         }
         let flexibility = invert_dense(&dense_a, n_t).unwrap();
         let modal = ModalContactSolver::new(flexibility.clone(), n_t, blocks).unwrap();
+        let no_free = |dofs: &[usize], x0: &mut Vec<f64>| {
+            x0.clear();
+            x0.resize(dofs.len(), 0.0);
+        };
         let mut f = r.clone();
-        modal
-            .solve(
-                &couplings,
-                |dofs| vec![0.0; dofs.len()],
-                &mut f,
-                &mut CapacitanceWork::default(),
-            )
-            .unwrap();
+        let fresh = &mut CapacitanceWork::default();
+        modal.solve(&couplings, no_free, &mut f, fresh).unwrap();
+        // Kept scratch, dirty or from this very solve, changes no bit.
+        for mut work in [dirty(), std::mem::take(fresh)] {
+            let mut again = r.clone();
+            modal
+                .solve(&couplings, no_free, &mut again, &mut work)
+                .unwrap();
+            assert_eq!(bits(&again), bits(&f));
+        }
         for i in 0..n {
             let got = if i < n_t {
                 (0..n_t).map(|j| flexibility[i * n_t + j] * f[j]).sum()
@@ -1079,6 +1254,11 @@ mod tests {
         );
         let mut x = r.clone();
         solver.solve(&couplings, &mut x).unwrap();
+        let mut dirty_solver = ContactSolver::new(&csr, blocks).unwrap();
+        dirty_solver.capacitance = dirty();
+        let mut again = r.clone();
+        dirty_solver.solve(&couplings, &mut again).unwrap();
+        assert_eq!(bits(&again), bits(&x));
         for i in 0..n {
             assert!(
                 (x[i] - expected[i]).abs() < 1e-12,

@@ -6,10 +6,19 @@
 /// that a caller compiled for wider registers (the contact solve's) runs it in them too.
 #[inline(always)]
 pub fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
-    eliminate(a, b, n, 1)?;
-    let mut x = vec![0.0; n];
-    back_substitute(a, b, n, 1, 0, &mut x);
+    let mut x = Vec::new();
+    solve_dense_into(a, b, n, &mut x)?;
     Some(x)
+}
+
+/// [`solve_dense`] into `x` (resized to n), for a caller that keeps it between solves.
+#[inline(always)]
+pub fn solve_dense_into(a: &mut [f64], b: &mut [f64], n: usize, x: &mut Vec<f64>) -> Option<()> {
+    eliminate(a, b, n, 1)?;
+    x.clear();
+    x.resize(n, 0.0);
+    back_substitute(a, b, n, 1, 0, x);
+    Some(())
 }
 
 /// Reduces `a` (n × n, row-major) to upper triangular form with partial pivoting, and the
@@ -89,16 +98,38 @@ pub fn row_sums<'a>(row: impl Fn(usize) -> &'a [f64], b: &[f64], out: &mut [f64]
 /// bits `solve_dense(a, e_j)` gives it.
 #[inline(always)]
 pub fn invert_dense(a: &[f64], n: usize) -> Option<Vec<f64>> {
-    let mut a = a.to_vec();
-    let mut b = vec![0.0; n * n];
+    let mut work = InverseWork::default();
+    invert_dense_with(a, n, &mut work)?;
+    Some(work.inv)
+}
+
+/// Scratch of [`invert_dense_with`], kept by a caller that inverts many small blocks.
+#[derive(Debug, Default)]
+pub struct InverseWork {
+    a: Vec<f64>,
+    b: Vec<f64>,
+    x: Vec<f64>,
+    inv: Vec<f64>,
+}
+
+/// [`invert_dense`] in `work`'s vectors; returns the inverse, which stays in `work`.
+#[inline(always)]
+pub fn invert_dense_with<'w>(a: &[f64], n: usize, work: &'w mut InverseWork) -> Option<&'w [f64]> {
+    let InverseWork { a: lu, b, x, inv } = work;
+    lu.clear();
+    lu.extend_from_slice(a);
+    b.clear();
+    b.resize(n * n, 0.0);
     for i in 0..n {
         b[i * n + i] = 1.0;
     }
-    eliminate(&mut a, &mut b, n, n)?;
-    let mut inv = vec![0.0; n * n];
-    let mut x = vec![0.0; n];
+    eliminate(lu, b, n, n)?;
+    inv.clear();
+    inv.resize(n * n, 0.0);
+    x.clear();
+    x.resize(n, 0.0);
     for j in 0..n {
-        back_substitute(&a, &b, n, n, j, &mut x);
+        back_substitute(lu, b, n, n, j, x);
         for i in 0..n {
             inv[i * n + j] = x[i];
         }
@@ -143,6 +174,41 @@ mod tests {
             }
         }
         assert!(invert_dense(&[1.0, 2.0, 2.0, 4.0], 2).is_none(), "singular");
+    }
+
+    /// Scratch kept from a larger inversion or solve (here full of NaN) changes no bit.
+    #[test]
+    fn kept_scratch_changes_no_bit() {
+        let n = 4;
+        let a: Vec<f64> = (0..n * n)
+            .map(|k| {
+                if k % (n + 1) == 0 {
+                    5.0
+                } else {
+                    ((k * 7) % 5) as f64 - 2.2
+                }
+            })
+            .collect();
+        let inv = invert_dense(&a, n).expect("regular");
+        let mut work = InverseWork {
+            a: vec![f64::NAN; 50],
+            b: vec![f64::NAN; 50],
+            x: vec![f64::NAN; 9],
+            inv: vec![f64::NAN; 50],
+        };
+        let again = invert_dense_with(&a, n, &mut work).expect("regular");
+        assert_eq!(again.len(), n * n);
+        for (x, y) in again.iter().zip(&inv) {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
+        let b: Vec<f64> = (0..n).map(|i| i as f64 - 1.5).collect();
+        let x = solve_dense(&mut a.clone(), &mut b.clone(), n).expect("regular");
+        let mut kept = vec![f64::NAN; 9];
+        solve_dense_into(&mut a.clone(), &mut b.clone(), n, &mut kept).expect("regular");
+        assert_eq!(kept.len(), n);
+        for (x, y) in kept.iter().zip(&x) {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
     }
 
     /// The interleaved row sums have the bits of a plain `sum` per row, for counts that do

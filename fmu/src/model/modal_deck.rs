@@ -157,20 +157,26 @@ impl ModalDeck {
 
     /// The deck's displacement at `dofs` at the step's end if no load acted then, the kept
     /// modes' known part x₀ = Φ D⁻¹ (y_m + 2ξω y_c) of the modal state `state` (`step` adds
-    /// the load's part, F f). Needs `carry_vehicles`.
-    pub fn free_response(&self, nm: &Newmark, state: &[f64], dofs: &[usize]) -> Vec<f64> {
+    /// the load's part, F f), into `x0`; `w` is scratch. Needs `carry_vehicles`.
+    pub fn free_response(
+        &self,
+        nm: &Newmark,
+        state: &[f64],
+        dofs: &[usize],
+        w: &mut Vec<f64>,
+        x0: &mut Vec<f64>,
+    ) {
         let r = self.r;
         let (q, rest) = state.split_at(r);
         let (qd, qdd) = rest.split_at(r);
-        let w: Vec<f64> = (0..r)
-            .map(|j| {
-                let (ym, yc) = nm.predictor(q[j], qd[j], qdd[j]);
-                (ym + self.damping[j] * yc) / step_stiffness(nm, self.omega2[j], self.damping[j])
-            })
-            .collect();
-        let mut x0 = vec![0.0; dofs.len()];
-        row_sums(|i| &self.rows[dofs[i] * r..(dofs[i] + 1) * r], &w, &mut x0);
-        x0
+        w.clear();
+        w.extend((0..r).map(|j| {
+            let (ym, yc) = nm.predictor(q[j], qd[j], qdd[j]);
+            (ym + self.damping[j] * yc) / step_stiffness(nm, self.omega2[j], self.damping[j])
+        }));
+        x0.clear();
+        x0.resize(dofs.len(), 0.0);
+        row_sums(|i| &self.rows[dofs[i] * r..(dofs[i] + 1) * r], w, x0);
     }
 
     pub fn modes(&self) -> usize {

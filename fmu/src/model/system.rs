@@ -470,6 +470,16 @@ struct Scratch {
     work: Vec<f64>,
     /// The modal contact solve's.
     capacitance: CapacitanceWork,
+    /// The envelopes' wheels on the deck.
+    wheels: WheelLoads,
+}
+
+/// Scratch of the load effects' envelopes: each wheel on the deck as (x, contact force), and
+/// as (reported element, x, force) on the element it stands on.
+#[derive(Debug, Default)]
+struct WheelLoads {
+    at: Vec<(f64, f64)>,
+    on: Vec<(usize, f64, f64)>,
 }
 
 impl Model {
@@ -651,7 +661,7 @@ impl Model {
     /// wheel's displacement, velocity and acceleration are linear in the new displacement X:
     /// y_w = N X, ẏ_w = p_v X (+ known), ÿ_w = p_a X (+ known), with p_v = a1 N + v N′ and
     /// p_a = a0 N + 2v a1 N′ + v² N″ + a N′. Without a step (statics) only k_p remains.
-    fn couplings(&self, contacts: &[Contact], nm: Option<&Newmark>) -> Vec<Coupling> {
+    fn couplings(&self, contacts: &[Contact], nm: Option<&Newmark>) -> Vec<Coupling<'_>> {
         self.train
             .axles
             .iter()
@@ -659,7 +669,7 @@ impl Model {
             .map(|(axle, c)| {
                 let (k, cp, m) = (axle.k, axle.c, axle.m);
                 let Some(nm) = nm else {
-                    return Coupling::symmetric(c.n, axle.b.clone(), k, -k);
+                    return Coupling::symmetric(c.n, &axle.b, k, -k);
                 };
                 let (v, a) = (c.speed, c.accel);
                 let p_v = c.n.combine(nm.a1, &c.dn, v);
@@ -673,7 +683,7 @@ impl Model {
                     r1_b: -(k + nm.a1 * cp),
                     r2_b: 0.0,
                     n: c.n,
-                    b: axle.b.clone(),
+                    b: &axle.b,
                 }
             })
             .collect()
@@ -946,7 +956,7 @@ impl System {
             state.modal = md.statics(&f);
             modal_deck = Some(md);
         }
-        update_envelopes(&model, &mut state, &contacts);
+        update_envelopes(&model, &mut state, &contacts, &mut WheelLoads::default());
         Ok(System {
             scratch: Scratch {
                 ym: vec![0.0; n],
@@ -956,6 +966,7 @@ impl System {
                 contacts: Vec::new(),
                 work: Vec::new(),
                 capacitance: CapacitanceWork::default(),
+                wheels: WheelLoads::default(),
             },
             model,
             state,
@@ -1380,7 +1391,12 @@ fn step(
     let accel = move_train(s, h);
     let contacts = model.contacts(s.front_x, s.speed, accel, t)?;
     let Scratch {
-        ym, yc, uw, rhs, ..
+        ym,
+        yc,
+        uw,
+        rhs,
+        wheels,
+        ..
     } = scratch;
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
     model.forces(&contacts, true, rhs);
@@ -1416,7 +1432,7 @@ fn step(
     }
     nm.correct(rhs, &mut s.x, &mut s.v, &mut s.a);
     s.time = t;
-    update_envelopes(model, s, &contacts);
+    update_envelopes(model, s, &contacts, wheels);
     if let Some((delta, axles)) = hertz_step {
         for (d, i) in delta.into_iter().zip(axles) {
             let in_air = d <= 0.0;
@@ -1486,7 +1502,11 @@ fn modal_step(
 ) -> Result<(), StepError> {
     let accel = move_train(s, nm.h);
     let Scratch {
-        ym, rhs, contacts, ..
+        ym,
+        rhs,
+        contacts,
+        wheels,
+        ..
     } = scratch;
     model.contacts_into(s.front_x, s.speed, accel, t, false, contacts)?;
     model.forces(contacts, true, rhs);
@@ -1498,7 +1518,7 @@ fn modal_step(
         });
     }
     s.time = t;
-    update_envelopes(model, s, contacts);
+    update_envelopes(model, s, contacts, wheels);
     Ok(())
 }
 
@@ -1524,6 +1544,7 @@ fn modal_vehicle_step(
         contacts,
         work,
         capacitance,
+        wheels,
         ..
     } = scratch;
     model.contacts_into(s.front_x, s.speed, accel, t, true, contacts)?;
@@ -1536,7 +1557,7 @@ fn modal_vehicle_step(
         .solver
         .solve(
             &couplings,
-            |dofs| md.free_response(&nm, &s.modal, dofs),
+            |dofs, x0| md.free_response(&nm, &s.modal, dofs, work, x0),
             rhs,
             capacitance,
         )
@@ -1554,7 +1575,7 @@ fn modal_vehicle_step(
     md.step(&nm, &rhs[..n_t], &mut s.modal, xt, at, Some(vt), work);
     nm.correct(&rhs[n_t..], xv, vv, av);
     s.time = t;
-    update_envelopes(model, s, contacts);
+    update_envelopes(model, s, contacts, wheels);
     Ok(())
 }
 
@@ -1678,7 +1699,7 @@ fn contact_force(model: &Model, s: &State, axle: &super::vehicle::Axle, c: &Cont
 }
 
 /// Updates the running envelopes with the state `s`, whose axles stand at `contacts`.
-fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
+fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact], wheels: &mut WheelLoads) {
     let car_a = car_acceleration(model, s);
     let n_t = model.n_t;
     let mut train_car_a = s.envelopes[ENV_TRAIN_CAR_A];
@@ -1693,7 +1714,8 @@ fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
         s.envelopes[ENV_UNLOADING],
     );
     let direct = model.track.is_none();
-    let mut wheel_loads = Vec::new();
+    let wheel_loads = &mut wheels.at;
+    wheel_loads.clear();
     for (i, (axle, c)) in model.train.axles.iter().zip(contacts).enumerate() {
         let q = hertz_force(model, s, i, c).unwrap_or_else(|| contact_force(model, s, axle, c));
         if direct && c.n.len > 0 {
@@ -1740,7 +1762,7 @@ fn update_envelopes(model: &Model, s: &mut State, contacts: &[Contact]) {
         }
     }
     e[ENV_CAR_A] = e[ENV_CAR_A].max(car_a.abs());
-    update_load_effects(model, s, &wheel_loads);
+    update_load_effects(model, s, &wheels.at, &mut wheels.on);
 }
 
 /// The running maxima `m` of |x[d]| and of |a[d]| taken on over `dofs`, in four chains each
@@ -1766,20 +1788,25 @@ fn abs_max(m: [f64; 2], dofs: &[usize], [x, a]: [&[f64]; 2]) -> [f64; 2] {
 /// end forces f = K_e u + M_e ü − Σ N_eᵀ P (the loads of the sleepers, or of the wheels on a
 /// direct track, that rest on it), and the kink at every support. Sagging positive: with y
 /// downward, M(0) = f₁ and M(l) = −f₃ (docs/model.md).
-fn update_load_effects(model: &Model, s: &mut State, wheel_loads: &[(f64, f64)]) {
+fn update_load_effects(
+    model: &Model,
+    s: &mut State,
+    wheel_loads: &[(f64, f64)],
+    on: &mut Vec<(usize, f64, f64)>,
+) {
     let le = &model.load_effects;
     let mesh = &model.deck.mesh;
     let read = |dofs: &[Option<usize>; 4], x: &[f64]| dofs.map(|d| d.map_or(0.0, |d| x[d]));
     // Each wheel on the element it stands on (the elements ascend in x), in the wheels' order.
-    let mut on: Vec<(usize, f64, f64)> = (wheel_loads.iter())
-        .filter_map(|&(x, q)| {
-            // The mesh element under x, if it is on a reported span.
-            let j = mesh.index_at(x)?;
-            let k = le.of_element[j]?;
-            let el = &mesh.elements[j];
-            (x < el.x0 + el.l).then_some((k, x, q))
-        })
-        .collect();
+    on.clear();
+    on.extend(wheel_loads.iter().filter_map(|&(x, q)| {
+        // The mesh element under x, if it is on a reported span.
+        let j = mesh.index_at(x)?;
+        let k = le.of_element[j]?;
+        let el = &mesh.elements[j];
+        (x < el.x0 + el.l).then_some((k, x, q))
+    }));
+    // Stable: wheels on one element keep their order (and the sums their bits).
     on.sort_by_key(|w| w.0);
     let mut next = 0;
     for (index, ee) in le.elements.iter().enumerate() {
