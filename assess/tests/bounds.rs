@@ -83,7 +83,7 @@ fn a_lower_mass_raises_the_resonant_speed_as_the_root_of_the_mass_ratio() {
         .unwrap();
     assert_eq!(deck.variant, Variant::MassLower);
     assert_eq!(deck.verdict.worst.speed, lower.speed);
-    let path = std::env::temp_dir().join(format!("railbridge-bounds-{}.csv", std::process::id()));
+    let path = common::OutDir::new("bounds.csv");
     output::write_checks(&path, &merged).unwrap();
     let csv = std::fs::read_to_string(&path).unwrap();
     let header = csv.lines().next().unwrap();

@@ -14,7 +14,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use railbridge::jobs::Progress;
 use railbridge_assess::SpeedPlan;
@@ -42,11 +42,8 @@ fn continuous() -> Bridge {
 }
 
 /// Runs `bridges` with one moving force `p` at `speeds` into a fresh directory.
-fn run(name: &str, bridges: Vec<Bridge>, p: f64, speeds: &[f64]) -> (PathBuf, bool) {
-    let out = std::env::temp_dir().join(format!(
-        "railbridge-verdict-logic-{}-{name}",
-        std::process::id()
-    ));
+fn run(name: &str, bridges: Vec<Bridge>, p: f64, speeds: &[f64]) -> (common::OutDir, bool) {
+    let out = common::OutDir::new(&format!("verdict-logic-{name}"));
     let subjects = Subjects {
         bridges,
         trains: vec![Train::moving_force(p)],

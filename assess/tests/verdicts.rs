@@ -6,7 +6,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use railbridge::jobs::Progress;
 use railbridge_assess::bridge::Bridge;
@@ -28,11 +28,8 @@ fn trial(speeds: &[f64]) -> SpeedPlan {
     }
 }
 
-fn out_dir(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("railbridge-verdicts-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
+fn out_dir(name: &str) -> common::OutDir {
+    common::OutDir::new(&format!("verdicts-{name}"))
 }
 
 fn read(path: &Path) -> String {

@@ -11,6 +11,42 @@ mod packaged;
 #[allow(unused_imports)]
 pub use packaged::{packaged_fmu, repository_root};
 
+/// A test's output directory under the system's temp dir, emptied first. It is removed when
+/// the test passes; a failing test leaves it, and says where, for a look at what it wrote.
+pub struct OutDir(std::path::PathBuf);
+
+impl OutDir {
+    pub fn new(name: &str) -> OutDir {
+        let dir = std::env::temp_dir().join(format!("railbridge-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        OutDir(dir)
+    }
+}
+
+impl std::ops::Deref for OutDir {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl AsRef<std::path::Path> for OutDir {
+    fn as_ref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for OutDir {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("the failed test's output is kept in {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
+            let _ = std::fs::remove_file(&self.0);
+        }
+    }
+}
+
 pub fn runner() -> Runner {
     Runner::open(packaged_fmu().to_path_buf(), Backend::all_cores()).expect("open the FMU")
 }
