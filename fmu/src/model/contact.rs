@@ -1028,7 +1028,7 @@ mod tests {
         let rhs: Vec<f64> = (0..dim).map(|i| (i as f64).cos()).collect();
         // The halves `solve_by_vehicle` takes, cut from the whole matrix.
         let even_cols = |r: usize| (0..h).map(move |k| r * dim + 2 * k);
-        let mut s: Vec<f64> = (0..h)
+        let s: Vec<f64> = (0..h)
             .flat_map(|i| even_cols(2 * i))
             .map(|e| lhs[e])
             .collect();
@@ -1042,36 +1042,19 @@ mod tests {
                 lhs[(2 * i + 1) * dim + 2 * k + 1],
             ]
         };
+        // With fresh scratch, and (below) with scratch a larger solve left behind.
+        let solve = |work: &mut ByVehicleWork, z: &mut Vec<f64>| {
+            let mut s = s.clone();
+            solve_by_vehicle(&mut s, &t2, vehicle_part, &rhs, &vehicle, work, z).unwrap();
+        };
         let mut z = Vec::new();
-        let s0 = s.clone();
-        solve_by_vehicle(
-            &mut s,
-            &t2,
-            vehicle_part,
-            &rhs,
-            &vehicle,
-            &mut ByVehicleWork::default(),
-            &mut z,
-        )
-        .unwrap();
+        solve(&mut ByVehicleWork::default(), &mut z);
         let expected = solve_dense(&mut lhs.clone(), &mut rhs.clone(), dim).unwrap();
         for i in 0..dim {
             assert!((z[i] - expected[i]).abs() < 1e-13, "{i}");
         }
-        // Scratch a larger solve left behind gives the same bits.
         let mut again = vec![f64::NAN; 3 * dim];
-        let mut s = s0;
-        let mut work = dirty().system.by_vehicle;
-        solve_by_vehicle(
-            &mut s,
-            &t2,
-            vehicle_part,
-            &rhs,
-            &vehicle,
-            &mut work,
-            &mut again,
-        )
-        .unwrap();
+        solve(&mut dirty().system.by_vehicle, &mut again);
         assert_eq!(bits(&again), bits(&z));
     }
 
