@@ -349,8 +349,7 @@ impl ContactSolver {
     /// Solves (S₀ + Σ W D Wᵀ) x = r in place; `r` holds track DOFs first, then vehicle DOFs.
     pub fn solve(&mut self, couplings: &[Coupling], r: &mut [f64]) -> Result<(), String> {
         let (rt, rv) = r.split_at_mut(self.n_t);
-        let work = &mut self.capacitance;
-        self.vehicles.apply(rv, &mut work.tmp);
+        self.vehicles.apply(rv, &mut self.capacitance.tmp);
         let active: Vec<&Coupling> = couplings.iter().filter(|c| !c.is_zero()).collect();
         if active.is_empty() {
             self.a_tt.solve_in_place(rt);
@@ -680,8 +679,9 @@ struct ByVehicleWork {
 /// the track's S₀⁻¹ between the DOFs under the wheels (`y_at.len()` squared, row-major,
 /// symmetric to the bit), `at` each coupling's positions among them, `y_at` and `yv` the track
 /// part of y there and its vehicle part. `by_vehicle`: eliminate the vehicle unknowns vehicle
-/// by vehicle. z is left in `work.z`. Where the CPU has AVX2 the same operations run in 256-bit registers: no
-/// multiply-add is fused and no sum reordered, so the result has the same bits either way.
+/// by vehicle. z is left in `work.z`. Where the CPU has AVX2 the same operations run in
+/// 256-bit registers: no multiply-add is fused and no sum reordered, so the result has the
+/// same bits either way.
 #[allow(clippy::too_many_arguments)]
 fn capacitance_solve(
     active: &[&Coupling],
@@ -941,7 +941,7 @@ fn solve_by_vehicle(
                 [v1[p * m + q], block[p * m + q]] = vehicle_part(i, k);
             }
         }
-        let inv = invert_dense_with(&block[..m * m], m, inverse)?;
+        let inv = invert_dense_with(block, m, inverse)?;
         for (p, &k) in group.iter().enumerate() {
             let row = &mut w[k * (h + 1)..(k + 1) * (h + 1)];
             for (q, &l) in group.iter().enumerate() {

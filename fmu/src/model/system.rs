@@ -580,7 +580,7 @@ impl Model {
         Ok(contacts)
     }
 
-    /// The axles' contacts into `out` (`contact`); `wheels` false: every axle a load.
+    /// The axles' contacts into `out` (`contact_into`); `wheels` false: every axle a load.
     fn contacts_into(
         &self,
         front_x: f64,
@@ -1389,22 +1389,23 @@ fn step(
     let nm = solver.newmark;
     let h = nm.h;
     let accel = move_train(s, h);
-    let contacts = model.contacts(s.front_x, s.speed, accel, t)?;
     let Scratch {
         ym,
         yc,
         uw,
         rhs,
+        contacts,
         wheels,
         ..
     } = scratch;
+    model.contacts_into(s.front_x, s.speed, accel, t, true, contacts)?;
     nm.predictors(&s.x, &s.v, &s.a, ym, yc);
-    model.forces(&contacts, true, rhs);
-    model.mass_damping_mul_add(&contacts, ym, yc, uw, rhs);
-    model.convective_mul_add(&contacts, yc, rhs);
+    model.forces(contacts, true, rhs);
+    model.mass_damping_mul_add(contacts, ym, yc, uw, rhs);
+    model.convective_mul_add(contacts, yc, rhs);
     let mut hertz_step = None;
     if let Some(hz) = &model.hertz {
-        let (gaps, axles) = model.gaps(hz, &contacts);
+        let (gaps, axles) = model.gaps(hz, contacts);
         // Newton starts from the old state's compressions at the new contact points.
         let mut delta = model.compressions(&gaps, &s.x);
         solver
@@ -1418,7 +1419,7 @@ fn step(
             })?;
         hertz_step = Some((delta, axles));
     } else {
-        let couplings = model.couplings(&contacts, Some(&nm));
+        let couplings = model.couplings(contacts, Some(&nm));
         solver
             .solver
             .solve(&couplings, rhs)
@@ -1432,7 +1433,7 @@ fn step(
     }
     nm.correct(rhs, &mut s.x, &mut s.v, &mut s.a);
     s.time = t;
-    update_envelopes(model, s, &contacts, wheels);
+    update_envelopes(model, s, contacts, wheels);
     if let Some((delta, axles)) = hertz_step {
         for (d, i) in delta.into_iter().zip(axles) {
             let in_air = d <= 0.0;
