@@ -379,7 +379,7 @@ pub fn job(
 /// `assess:` line prints it); a whole fresh-clone `scripts/wouri` the same day gave 32.4 against
 /// 162 µs, 0.20. After the assessment's step got cheaper, a fresh-clone `scripts/wouri` of
 /// 679a018 (2026-12-25) gave 26.8 against 158 µs (1211 s of CPU for the study's 7.67 M steps),
-/// 0.17; one of 84a9cf9 (same day, cheaper real-train steps) 28.2 against 180 µs, 0.157.
+/// 0.17; runs of 84a9cf9 and 6404e55 (same day, cheaper real-train steps) gave 0.157 and 0.169.
 /// Only the bar's estimate of the time left depends on it.
 const STEP_WEIGHT: f64 = 0.17;
 
